@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.20)
+project(sph2d VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPH_BUILD_TESTS "Build the unit tests" ON)
+option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CompilerWarnings)
+include(Dependencies)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+if(SPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,142 @@
+#pragma once
+// Smoothing kernels in 2D. Each is a small value type that stores no smoothing length:
+//   support          kernel radius in units of h (W = 0 for r >= support * h)
+//   W(r, h)          kernel value [1/m^2]
+//   grad_factor(r,h) (dW/dr) / r, so that grad_i W_ij = grad_factor * (x_i - x_j)   (eq. 13)
+//   norm(h)          the 2D normalisation constant alpha_d
+// Every kernel integrates to 1 over the plane (tests/kernels_test.cpp checks it), except the
+// truncated Gaussian, which misses exp(-support^2) of its mass (stated below and tested).
+
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <variant>
+
+namespace sph {
+
+// Gaussian (14): W = exp(-q^2) / (pi h^2), q = r/h, truncated at q = 3.
+// The truncation loses exp(-9) = 1.234e-4 of the unit integral; we do not renormalise, so that W is
+// the paper's kernel inside the support (the jump W(3h) = 3.9e-5 W(0) is below that error).
+struct Gaussian {
+  static constexpr std::string_view name = "gaussian";
+  static constexpr double support = 3.0;
+  static constexpr double truncation_mass_loss = 1.2340980408667956e-4;  // exp(-9)
+
+  static double norm(double h) { return 1.0 / (std::numbers::pi * h * h); }
+  double W(double r, double h) const {
+    const double q = r / h;
+    return q < support ? norm(h) * std::exp(-q * q) : 0.0;
+  }
+  // dW/dr = -2 q / h * W  =>  (dW/dr)/r = -2 W / h^2
+  double grad_factor(double r, double h) const { return -2.0 * W(r, h) / (h * h); }
+};
+
+// Cubic B-spline (15): alpha_d (2/3 - q^2 + q^3/2) for q < 1, alpha_d (2 - q)^3 / 6 for q < 2,
+// alpha_d = 15 / (7 pi h^2).
+struct CubicSpline {
+  static constexpr std::string_view name = "cubic";
+  static constexpr double support = 2.0;
+
+  static double norm(double h) { return 15.0 / (7.0 * std::numbers::pi * h * h); }
+  double W(double r, double h) const {
+    const double q = r / h;
+    if (q < 1.0) return norm(h) * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm(h) * t * t * t / 6.0;
+    }
+    return 0.0;
+  }
+  // dW/dq = -2q + 3q^2/2 (q < 1), -(2-q)^2/2 (q < 2); (dW/dr)/r = alpha_d/h^2 * (dW/dq)/q.
+  double grad_factor(double r, double h) const {
+    const double q = r / h;
+    const double a = norm(h) / (h * h);
+    if (q < 1.0) return a * (-2.0 + 1.5 * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.5 * a * t * t / q;
+    }
+    return 0.0;
+  }
+};
+
+// Wendland C2 (Wendland 1995; the 2D form used by DualSPHysics), support 2h:
+// W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1).
+struct WendlandC2 {
+  static constexpr std::string_view name = "wendland";
+  static constexpr double support = 2.0;
+
+  static double norm(double h) { return 7.0 / (4.0 * std::numbers::pi * h * h); }
+  double W(double r, double h) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    const double t2 = t * t;
+    return norm(h) * t2 * t2 * (2.0 * q + 1.0);
+  }
+  // dW/dq = -5 q (1 - q/2)^3 alpha_d  =>  (dW/dr)/r = -5 alpha_d (1 - q/2)^3 / h^2.
+  double grad_factor(double r, double h) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * norm(h) * t * t * t / (h * h);
+  }
+};
+
+// Linear quartic "LIQ" (23) (Valcke et al. 2010): linear core F - q up to x_s, quartic tail
+// A q^4 + B q^3 + C q^2 + D q + E up to q = 1, so the support radius is h itself.
+// The 2D normalisation is N = 1 / int_0^1 w_r(q) 2 pi q dq (the paper prints the 1D one);
+// see the constructor. dW/dr is -N/h^3 in the core: it does not vanish as r -> 0, which is what
+// makes the kernel repulsive at short range.
+class LinearQuartic {
+ public:
+  static constexpr std::string_view name = "liq";
+  static constexpr double support = 1.0;
+
+  explicit LinearQuartic(double x_s = 0.3);
+
+  double x_s() const { return x_s_; }
+  double norm(double h) const { return N_ / (h * h); }
+  double W(double r, double h) const {
+    const double q = r / h;
+    if (q < x_s_) return norm(h) * (F_ - q);
+    if (q < 1.0) return norm(h) * ((((A_ * q + B_) * q + C_) * q + D_) * q + E_);
+    return 0.0;
+  }
+  // (dW/dr)/r = N / h^4 * w_r'(q) / q. At r = 0 the direction is undefined; we return 0.
+  double grad_factor(double r, double h) const {
+    const double q = r / h;
+    double dw;
+    if (q <= 0.0) return 0.0;
+    if (q < x_s_)
+      dw = -1.0;
+    else if (q < 1.0)
+      dw = ((4.0 * A_ * q + 3.0 * B_) * q + 2.0 * C_) * q + D_;
+    else
+      return 0.0;
+    return norm(h) * dw / (q * h * h);
+  }
+
+  // The polynomial coefficients of (23), for tests.
+  double A() const { return A_; }
+  double B() const { return B_; }
+  double C() const { return C_; }
+  double D() const { return D_; }
+  double E() const { return E_; }
+  double F() const { return F_; }
+  double N() const { return N_; }
+
+ private:
+  double x_s_, A_, B_, C_, D_, E_, F_, N_;
+};
+
+// The kernels a scene can choose. The solver visits this once at assembly, so the hot loops are
+// compiled for one concrete kernel type.
+using Kernel = std::variant<Gaussian, CubicSpline, WendlandC2, LinearQuartic>;
+
+// "gaussian", "cubic", "wendland" or "liq" (with its x_s); throws std::invalid_argument otherwise.
+Kernel make_kernel(std::string_view name, double liq_x_s = 0.3);
+std::string_view kernel_name(const Kernel& kernel);
+double kernel_support(const Kernel& kernel);
+
+}  // namespace sph

@@ -1,0 +1,70 @@
+#include "sph/particles/particle_store.hpp"
+
+#include <stdexcept>
+
+namespace sph {
+
+void ParticleStore::enable(OptionalField field) {
+  const auto index = static_cast<std::size_t>(field);
+  if (enabled_[index]) return;
+  enabled_[index] = true;
+  const std::size_t n = size();
+  for_each_field([n](std::string_view, auto& values) { values.resize(n); });
+}
+
+void ParticleStore::add(std::span<const Particle> particles) {
+  const std::size_t n0 = size();
+  const std::size_t n1 = n0 + particles.size();
+  for_each_field([n1](std::string_view, auto& values) { values.resize(n1); });
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& q = particles[k];
+    const std::size_t i = n0 + k;
+    x[i] = q.x;
+    y[i] = q.y;
+    vx[i] = q.vx;
+    vy[i] = q.vy;
+    rho[i] = q.rho;
+    p[i] = q.p;
+    m[i] = q.m;
+    h[i] = q.h;
+    kind[i] = q.kind;
+    level[i] = q.level;
+    id[i] = next_id_++;
+  }
+}
+
+std::size_t ParticleStore::remove_if_flagged(std::span<const std::uint8_t> remove_flag) {
+  const std::size_t n = size();
+  if (remove_flag.size() != n)
+    throw std::invalid_argument("ParticleStore::remove_if_flagged: flag array size != particle count");
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) kept += remove_flag[i] == 0;
+  if (kept == n) return 0;
+  for_each_field([&](std::string_view, auto& values) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!remove_flag[i]) values[w++] = values[i];
+    values.resize(kept);
+  });
+  return n - kept;
+}
+
+void ParticleStore::reorder(std::span<const std::uint32_t> order) {
+  const std::size_t n = size();
+  if (order.size() != n) throw std::invalid_argument("ParticleStore::reorder: order size != particle count");
+  for_each_field([&](std::string_view, auto& values) {
+    using Vector = std::remove_reference_t<decltype(values)>;
+    Vector& gathered = std::get<Vector>(scratch_);
+    gathered.resize(n);
+    for (std::size_t i = 0; i < n; ++i) gathered[i] = values[order[i]];
+    values.swap(gathered);
+  });
+}
+
+std::size_t ParticleStore::count(ParticleKind k) const {
+  std::size_t c = 0;
+  for (ParticleKind q : kind) c += q == k;
+  return c;
+}
+
+}  // namespace sph

@@ -1,0 +1,127 @@
+#pragma once
+// Structure-of-arrays particle store: one contiguous std::vector per named field.
+//
+// Core fields are always present. Optional fields (time derivatives, integrator state, strain
+// rate...) are allocated only when the solver's passes ask for them (enable()); a disabled field
+// stays empty and costs nothing. Every operation that changes the particle set (add, remove,
+// reorder, resize) goes through for_each_field(), so all fields always move together.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <tuple>
+#include <vector>
+
+namespace sph {
+
+enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, outlet = 2 };
+
+// Optional fields; each one a member of ParticleStore below.
+enum class OptionalField : std::uint8_t {
+  acceleration,   // ax, ay
+  density_rate,   // drho_dt
+  strain_rate,    // eps_xx, eps_xy, eps_yy (the sums under eq. 16)
+  half_step,      // vx_half, vy_half: leapfrog's staggered velocity (eq. 19)
+  count
+};
+
+// One particle's core values, for building scenes and tests; the store itself is SoA.
+struct Particle {
+  double x = 0, y = 0, vx = 0, vy = 0, rho = 0, p = 0, m = 0, h = 0;
+  ParticleKind kind = ParticleKind::fluid;
+  std::uint8_t level = 0;
+};
+
+class ParticleStore {
+ public:
+  // Core fields.
+  std::vector<double> x, y;         // position [m]
+  std::vector<double> vx, vy;       // velocity [m/s]
+  std::vector<double> rho;          // density [kg/m^3]
+  std::vector<double> p;            // pressure [Pa]
+  std::vector<double> m;            // mass [kg]
+  std::vector<double> h;            // smoothing length [m]
+  std::vector<ParticleKind> kind;
+  std::vector<std::uint8_t> level;  // refinement level (0 = never split)
+  std::vector<std::uint64_t> id;    // stable identity, unique over the store's lifetime
+
+  // Optional fields (empty unless enabled).
+  std::vector<double> ax, ay;
+  std::vector<double> drho_dt;
+  std::vector<double> eps_xx, eps_xy, eps_yy;
+  std::vector<double> vx_half, vy_half;
+
+  std::size_t size() const { return x.size(); }
+  bool empty() const { return x.empty(); }
+
+  // Allocates an optional field (zero-filled) for all current and future particles.
+  void enable(OptionalField field);
+  bool enabled(OptionalField field) const { return enabled_[static_cast<std::size_t>(field)]; }
+
+  // Appends particles; each gets a fresh id. Optional fields of new particles are zero.
+  void add(std::span<const Particle> particles);
+  void add(const Particle& particle) { add(std::span<const Particle>(&particle, 1)); }
+
+  // Removes the particles whose flag is nonzero, compacting in place; survivors keep their order.
+  // Returns the number removed.
+  std::size_t remove_if_flagged(std::span<const std::uint8_t> remove_flag);
+
+  // Reorders every field so that new index i holds the particle that was at order[i].
+  // `order` must be a permutation of 0..size()-1.
+  void reorder(std::span<const std::uint32_t> order);
+
+  // Number of particles of one kind.
+  std::size_t count(ParticleKind k) const;
+
+  // Calls f(name, vector) for every allocated field, core first. The names are the ones
+  // the writers use.
+  template <class F>
+  void for_each_field(F&& f) {
+    for_each_field_impl(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    for_each_field_impl(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void for_each_field_impl(Self& s, F& f) {
+    f(std::string_view("x"), s.x);
+    f(std::string_view("y"), s.y);
+    f(std::string_view("vx"), s.vx);
+    f(std::string_view("vy"), s.vy);
+    f(std::string_view("rho"), s.rho);
+    f(std::string_view("p"), s.p);
+    f(std::string_view("m"), s.m);
+    f(std::string_view("h"), s.h);
+    f(std::string_view("kind"), s.kind);
+    f(std::string_view("level"), s.level);
+    f(std::string_view("id"), s.id);
+    if (s.enabled(OptionalField::acceleration)) {
+      f(std::string_view("ax"), s.ax);
+      f(std::string_view("ay"), s.ay);
+    }
+    if (s.enabled(OptionalField::density_rate)) f(std::string_view("drho_dt"), s.drho_dt);
+    if (s.enabled(OptionalField::strain_rate)) {
+      f(std::string_view("eps_xx"), s.eps_xx);
+      f(std::string_view("eps_xy"), s.eps_xy);
+      f(std::string_view("eps_yy"), s.eps_yy);
+    }
+    if (s.enabled(OptionalField::half_step)) {
+      f(std::string_view("vx_half"), s.vx_half);
+      f(std::string_view("vy_half"), s.vy_half);
+    }
+  }
+
+  bool enabled_[static_cast<std::size_t>(OptionalField::count)] = {};
+  std::uint64_t next_id_ = 0;
+  // Gather buffers for reorder(), one per field type; swapped with the fields so that capacity
+  // is reused and a reorder allocates nothing once the store has reached its size.
+  std::tuple<std::vector<double>, std::vector<ParticleKind>, std::vector<std::uint8_t>,
+             std::vector<std::uint64_t>>
+      scratch_;
+};
+
+}  // namespace sph

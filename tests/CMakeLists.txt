@@ -1,0 +1,12 @@
+include(GoogleTest)
+
+# One executable per floor of src/, each a set of GoogleTest suites.
+function(sph_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sph2d sph_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+sph_test(particles_test particles/particle_store_test.cpp)
+sph_test(kernels_test kernels/kernels_test.cpp)
+sph_test(neighbours_test neighbours/neighbour_search_test.cpp)
