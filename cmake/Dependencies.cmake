@@ -16,6 +16,9 @@ sph_require(OpenMP_CXX_FOUND libomp-dev)
 find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML IOImage)
 sph_require(VTK_FOUND libvtk9-dev)
 
+find_package(jsoncpp QUIET CONFIG)
+sph_require(jsoncpp_FOUND libjsoncpp-dev)
+
 find_package(yaml-cpp QUIET)
 sph_require(yaml-cpp_FOUND libyaml-cpp-dev)
 

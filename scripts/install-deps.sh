@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev                # small fixed-size linear algebra
   libomp-dev                   # OpenMP runtime (GCC brings its own libgomp; kept for clang builds)
   libvtk9-dev                  # .vtp/.pvd output for ParaView, PNG writer
+  libjsoncpp-dev               # summary.json
   libyaml-cpp-dev              # scene files
   libcli11-dev                 # command line
   libgtest-dev                 # unit tests

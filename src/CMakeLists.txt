@@ -8,8 +8,13 @@ add_library(sph2d
   sph/neighbours/brute_force.cpp
   sph/neighbours/linked_cells.cpp
   sph/neighbours/quadtree.cpp
+  sph/io/file_output.cpp
+  sph/io/csv_writer.cpp
+  sph/io/json_output.cpp
+  sph/io/vtk_series_writer.cpp
+  sph/io/particle_image.cpp
 )
 target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d
-  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen
-  PRIVATE sph_warnings)
+  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen JsonCpp::JsonCpp
+  PRIVATE sph_warnings ${VTK_LIBRARIES})

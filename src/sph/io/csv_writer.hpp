@@ -1,0 +1,45 @@
+#pragma once
+// Diagnostics table (diagnostics.csv): a header of column names, then one row of numbers per call.
+// Each row is flushed as it is written, so a run that stops (or diverges) keeps every row so far.
+// Numbers are written in full double precision (shortest text that reads back exactly).
+
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sph::io {
+
+class CsvWriter {
+ public:
+  // Creates (truncates) `path` and writes the header; creates the parent directory. Throws
+  // std::runtime_error (path and OS reason) if it cannot, std::invalid_argument if a column name
+  // is empty or holds a comma, quote or line break.
+  CsvWriter(std::filesystem::path path, std::vector<std::string> columns);
+
+  // Appends one row, in the order of the columns; throws std::invalid_argument if the count
+  // differs from the column count, std::runtime_error if the write fails.
+  void write_row(std::span<const double> values);
+  void write_row(std::initializer_list<double> values) {
+    write_row(std::span<const double>(values.begin(), values.size()));
+  }
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  void put(const std::string& text);
+
+  std::filesystem::path path_;
+  std::vector<std::string> columns_;
+  std::unique_ptr<std::FILE, Closer> file_;
+  std::string line_;  // reused row buffer
+};
+
+}  // namespace sph::io

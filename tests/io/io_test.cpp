@@ -1,0 +1,346 @@
+#include "sph/io/csv_writer.hpp"
+#include "sph/io/file_output.hpp"
+#include "sph/io/json_output.hpp"
+#include "sph/io/particle_image.hpp"
+#include "sph/io/vtk_series_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <json/reader.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace sph::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory per test, removed afterwards.
+class IoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("sph_io_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every field encodes the particle index k, so a mix-up between fields or particles shows.
+ParticleStore make_store(std::size_t n) {
+  ParticleStore s;
+  s.enable(OptionalField::acceleration);
+  std::vector<Particle> ps(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double v = static_cast<double>(k);
+    ps[k] = Particle{0.1 * v, 0.2 * v + 1, v + 0.25, -v - 0.5, 1000 + v, 10 * v - 3, 0.01 * (v + 1), 0.02,
+                     static_cast<ParticleKind>(k % 3), static_cast<std::uint8_t>(k % 4)};
+  }
+  s.add(ps);
+  for (std::size_t k = 0; k < n; ++k) {
+    s.ax[k] = 1.0 / (static_cast<double>(k) + 3);
+    s.ay[k] = -9.81;
+  }
+  return s;
+}
+
+vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& p) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(p.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+TEST_F(IoTest, VtpHoldsPointsAndEveryFieldOfTheRegistry) {
+  const ParticleStore s = make_store(17);
+  VtkSeriesWriter writer(dir_ / "out");
+  const fs::path path = writer.write(s, 0.0);
+  EXPECT_EQ(path.filename(), "particles_000000.vtp");
+  // Binary appended data, not ASCII or base64.
+  const std::string text = read_text(path);
+  EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
+  EXPECT_NE(text.find("encoding=\"raw\""), std::string::npos);
+
+  auto poly = read_vtp(path);
+  ASSERT_EQ(poly->GetNumberOfPoints(), 17);
+  EXPECT_EQ(poly->GetNumberOfVerts(), 17);
+  vtkPointData* pd = poly->GetPointData();
+  // Core fields and the enabled optional one, no more (x, y are the points).
+  EXPECT_EQ(pd->GetNumberOfArrays(), 9);
+  for (const char* name : {"velocity", "pressure", "density", "mass", "h", "kind", "level", "id", "acceleration"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  EXPECT_EQ(pd->GetArray("velocity")->GetNumberOfComponents(), 3);
+  EXPECT_EQ(pd->GetArray("acceleration")->GetNumberOfComponents(), 3);
+  EXPECT_EQ(pd->GetArray("pressure")->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(pd->GetArray("kind")->GetDataType(), VTK_UNSIGNED_CHAR);
+  EXPECT_EQ(pd->GetArray("level")->GetDataType(), VTK_UNSIGNED_CHAR);
+  EXPECT_EQ(pd->GetArray("id")->GetDataTypeSize(), 8);
+
+  for (vtkIdType i = 0; i < 17; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    double pt[3];
+    poly->GetPoint(i, pt);
+    EXPECT_EQ(pt[0], s.x[k]);
+    EXPECT_EQ(pt[1], s.y[k]);
+    EXPECT_EQ(pt[2], 0.0);
+    const double* v = pd->GetArray("velocity")->GetTuple3(i);
+    EXPECT_EQ(v[0], s.vx[k]);
+    EXPECT_EQ(v[1], s.vy[k]);
+    EXPECT_EQ(v[2], 0.0);
+    const double* a = pd->GetArray("acceleration")->GetTuple3(i);
+    EXPECT_EQ(a[0], s.ax[k]);
+    EXPECT_EQ(a[1], s.ay[k]);
+    EXPECT_EQ(pd->GetArray("pressure")->GetTuple1(i), s.p[k]);
+    EXPECT_EQ(pd->GetArray("density")->GetTuple1(i), s.rho[k]);
+    EXPECT_EQ(pd->GetArray("mass")->GetTuple1(i), s.m[k]);
+    EXPECT_EQ(pd->GetArray("h")->GetTuple1(i), s.h[k]);
+    EXPECT_EQ(pd->GetArray("kind")->GetTuple1(i), static_cast<double>(s.kind[k]));
+    EXPECT_EQ(pd->GetArray("level")->GetTuple1(i), static_cast<double>(s.level[k]));
+    EXPECT_EQ(pd->GetArray("id")->GetTuple1(i), static_cast<double>(s.id[k]));
+  }
+}
+
+TEST_F(IoTest, EmptyStoreWritesAnEmptyFrame) {
+  VtkSeriesWriter writer(dir_);
+  auto poly = read_vtp(writer.write(ParticleStore{}, 0.0));
+  EXPECT_EQ(poly->GetNumberOfPoints(), 0);
+}
+
+TEST_F(IoTest, PvdListsEveryFrameWithItsTimeAfterEachWrite) {
+  VtkSeriesWriter writer(dir_ / "series");
+  ParticleStore s = make_store(5);
+  const double times[] = {0.0, 0.1, 1.0 / 3.0, 2.5};
+  for (std::size_t f = 0; f < std::size(times); ++f) {
+    writer.write(s, times[f]);
+    // After every write the collection is complete and well-formed (a run may stop here).
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(writer.pvd_path().c_str());
+    ASSERT_EQ(parser->Parse(), 1);
+    vtkXMLDataElement* root = parser->GetRootElement();
+    EXPECT_STREQ(root->GetAttribute("type"), "Collection");
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+    ASSERT_NE(collection, nullptr);
+    ASSERT_EQ(collection->GetNumberOfNestedElements(), static_cast<int>(f + 1));
+    for (std::size_t g = 0; g <= f; ++g) {
+      vtkXMLDataElement* ds = collection->GetNestedElement(static_cast<int>(g));
+      EXPECT_STREQ(ds->GetName(), "DataSet");
+      EXPECT_EQ(std::strtod(ds->GetAttribute("timestep"), nullptr), times[g]);
+      char name[64];
+      std::snprintf(name, sizeof name, "particles_%06zu.vtp", g);
+      EXPECT_STREQ(ds->GetAttribute("file"), name);
+      EXPECT_TRUE(fs::exists(dir_ / "series" / name));
+    }
+  }
+  EXPECT_EQ(writer.frame_count(), 4u);
+  // No temporaries left behind.
+  for (const auto& e : fs::directory_iterator(dir_ / "series")) EXPECT_NE(e.path().extension(), ".tmp");
+  // Frames may differ in size (particles removed at the outlet).
+  std::vector<std::uint8_t> flag(s.size(), 0);
+  flag[0] = 1;
+  s.remove_if_flagged(flag);
+  EXPECT_EQ(read_vtp(writer.write(s, 3.0))->GetNumberOfPoints(), 4);
+}
+
+TEST_F(IoTest, CsvWritesHeaderAndFullPrecisionRowsFlushedAtOnce) {
+  const fs::path path = dir_ / "sub" / "diagnostics.csv";
+  CsvWriter csv(path, {"t", "steps", "mass"});
+  // Readable while the writer is still open: each row is flushed.
+  EXPECT_EQ(read_text(path), "t,steps,mass\n");
+  const double third = 1.0 / 3.0, tiny = 1.2345678901234567e-300;
+  csv.write_row({0.1, 1234, third});
+  EXPECT_EQ(read_text(path), "t,steps,mass\n0.1,1234," + format_double(third) + "\n");
+  const std::vector<double> row{tiny, 1e15, -2.5};
+  csv.write_row(row);
+
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  std::getline(in, line);
+  std::vector<double> back;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) back.push_back(std::strtod(cell.c_str(), nullptr));
+  EXPECT_EQ(back, row);  // exact round trip
+  EXPECT_EQ(std::strtod(format_double(third).c_str(), nullptr), third);
+  EXPECT_THROW(csv.write_row({1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(CsvWriter(dir_ / "bad.csv", {"a,b"}), std::invalid_argument);
+}
+
+TEST_F(IoTest, JsonIsWrittenAtomicallyAndReadsBack) {
+  Json::Value v;
+  v["scene"] = "dam_break";
+  v["fluid_particles"] = 3200;
+  v["stable"] = false;
+  v["sim_time"] = 1.0 / 3.0;
+  v["front_rms"] = std::nan("");  // a diverged run must still leave valid JSON
+  const fs::path path = dir_ / "summary.json";
+  write_json(path, v);
+  v["steps"] = 42;  // overwrite an existing file
+  write_json(path, v);
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json.tmp"));
+
+  Json::Value back;
+  Json::CharReaderBuilder builder;
+  builder["strictRoot"] = true;
+  std::ifstream in(path);
+  std::string errors;
+  ASSERT_TRUE(Json::parseFromStream(builder, in, &back, &errors)) << errors;
+  EXPECT_EQ(back["scene"].asString(), "dam_break");
+  EXPECT_EQ(back["fluid_particles"].asInt(), 3200);
+  EXPECT_EQ(back["steps"].asInt(), 42);
+  EXPECT_FALSE(back["stable"].asBool());
+  EXPECT_EQ(back["sim_time"].asDouble(), 1.0 / 3.0);
+  EXPECT_TRUE(back["front_rms"].isNull());
+}
+
+// The message names the path and the OS reason.
+void expect_os_error(const std::function<void()>& f, const fs::path& path, int error) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception for " << path;
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(std::strerror(error)), std::string::npos) << what;
+  }
+}
+
+TEST_F(IoTest, UncreatableDirectoryAndUnwritableFileRaiseWithPathAndReason) {
+  // A regular file where a directory should be: fails even as root, unlike permission bits.
+  const fs::path file = dir_ / "plain_file";
+  std::ofstream(file) << "x";
+  expect_os_error([&] { ensure_directory(file / "out"); }, file / "out", ENOTDIR);
+  expect_os_error([&] { ensure_directory(file); }, file, ENOTDIR);
+  expect_os_error([&] { VtkSeriesWriter w(file / "out"); }, file / "out", ENOTDIR);
+  expect_os_error([&] { CsvWriter c(file / "d.csv", {"t"}); }, file, ENOTDIR);  // its directory
+  // A directory where a file should be.
+  const fs::path d = dir_ / "a_directory";
+  fs::create_directories(d);
+  expect_os_error([&] { CsvWriter c(d, {"t"}); }, d, EISDIR);
+  expect_os_error([&] { write_json(d, Json::Value(1)); }, d, EISDIR);
+  expect_os_error([&] { write_png(d, RgbImage{1, 1, {0, 0, 0}}); }, d, EISDIR);
+  EXPECT_FALSE(fs::exists(dir_ / "a_directory.tmp"));
+}
+
+// A 2 m x 1 m box at 200 px: 100 rows of particles, then the colour bar.
+struct Scene {
+  ParticleStore store;
+  ParticleImageOptions options;
+};
+Scene small_scene() {
+  Scene s;
+  const double m = 1000 * 0.05 * 0.05;  // spacing 0.05 m: radius 0.05 / sqrt(pi) = 0.028 m = 2.8 px
+  s.store.add(Particle{0.5, 0.5, 0, 0, 1000, -100, m, 0.065, ParticleKind::fluid, 0});  // range min
+  s.store.add(Particle{1.0, 0.5, 0, 0, 1000, 100, m, 0.065, ParticleKind::fluid, 0});   // range max
+  s.store.add(Particle{1.5, 0.5, 0, 0, 1000, 0, m, 0.065, ParticleKind::fluid, 0});     // middle
+  s.store.add(Particle{0.5, 0.1, 0, 0, 1000, 1e6, m, 0.065, ParticleKind::wall, 0});     // not in the range
+  s.store.add(Particle{1.5, 0.1, 0, 0, 1000, -1e6, m, 0.065, ParticleKind::outlet, 0});
+  s.options.box = {0, 0, 2, 1};
+  s.options.width = 200;
+  return s;
+}
+
+// Pixel at world (x, y) of a picture read back with VTK (rows bottom-up, as VTK reads a PNG).
+Rgb pixel(vtkImageData* im, const WorldBox& box, int width, int bar_rows, double x, double y) {
+  const double scale = width / (box.x1 - box.x0);
+  const int col = static_cast<int>((x - box.x0) * scale);
+  const int row = bar_rows + static_cast<int>((y - box.y0) * scale);
+  const auto* p = static_cast<const std::uint8_t*>(im->GetScalarPointer(col, row, 0));
+  return {p[0], p[1], p[2]};
+}
+
+TEST_F(IoTest, PngShowsFluidInTheColourMapWallsGreyOutletRedAndBackground) {
+  Scene s = small_scene();
+  const ColourRange range = colour_range(s.store, s.options);
+  EXPECT_EQ(range.min, -100);  // from the fluid only
+  EXPECT_EQ(range.max, 100);
+  const fs::path path = dir_ / "frame.png";
+  write_png(path, render_particles(s.store, s.options));
+
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* im = reader->GetOutput();
+  int dims[3];
+  im->GetDimensions(dims);
+  const int bar_rows = 6 + 2;  // max(6, 200 / 40) bar rows + 2 gap rows
+  EXPECT_EQ(dims[0], 200);
+  EXPECT_EQ(dims[1], 100 + bar_rows);
+  ASSERT_EQ(im->GetNumberOfScalarComponents(), 3);
+
+  auto at = [&](double x, double y) { return pixel(im, s.options.box, 200, bar_rows, x, y); };
+  const Rgb viridis_min{68, 1, 84}, viridis_mid{33, 145, 140}, viridis_max{253, 231, 37};
+  EXPECT_EQ(at(0.5, 0.5), viridis_min);
+  EXPECT_EQ(at(1.0, 0.5), viridis_max);
+  EXPECT_EQ(at(1.5, 0.5), viridis_mid);
+  EXPECT_EQ(at(1.5, 0.5), viridis(0.5));
+  EXPECT_EQ(at(0.5, 0.1), wall_colour);
+  EXPECT_EQ(at(1.5, 0.1), outlet_colour);
+  EXPECT_EQ(at(0.5, 0.9), background_colour);  // above a particle: the image is not upside down
+  EXPECT_EQ(at(1.0, 0.5 + 0.04), background_colour);  // just outside the disc (radius 0.028 m)
+  EXPECT_EQ(at(1.0, 0.5 + 0.015), viridis_max);        // just inside
+  // Colour bar along the bottom: viridis from left (min) to right (max).
+  const auto* left = static_cast<const std::uint8_t*>(im->GetScalarPointer(0, 0, 0));
+  const auto* right = static_cast<const std::uint8_t*>(im->GetScalarPointer(199, 0, 0));
+  EXPECT_NEAR(left[0], 68, 2);
+  EXPECT_NEAR(left[1], 1, 2);
+  EXPECT_NEAR(right[0], 253, 2);
+  EXPECT_NEAR(right[2], 37, 2);
+}
+
+TEST_F(IoTest, PngRangeAndFieldOptions) {
+  Scene s = small_scene();
+  s.options.field = "pressure";  // output name accepted as well as the store's "p"
+  s.options.range_min = 0;
+  s.options.range_max = 100;
+  s.options.colour_bar = false;
+  const RgbImage im = render_particles(s.store, s.options);
+  EXPECT_EQ(im.height, 100);
+  EXPECT_EQ(im.at(100, 50), viridis(1.0));  // world (1.0, 0.5)
+  EXPECT_EQ(im.at(150, 50), viridis(0.0));  // p = 0 is now the bottom of the range
+  EXPECT_EQ(im.at(50, 50), viridis(0.0));   // below the range: clamped
+  s.options.field = "no_such_field";
+  EXPECT_THROW(render_particles(s.store, s.options), std::invalid_argument);
+  s.options.field = "level";  // any registry field can colour
+  EXPECT_NO_THROW(render_particles(s.store, s.options));
+}
+
+TEST_F(IoTest, SideBySideLaysImagesLeftToRight) {
+  RgbImage a{2, 3, {}}, b{1, 1, {}};
+  a.rgb.assign(3 * 2 * 3, 10);
+  b.rgb.assign(3, 20);
+  const RgbImage images[] = {a, b};
+  const RgbImage c = side_by_side(images, 1);
+  EXPECT_EQ(c.width, 4);
+  EXPECT_EQ(c.height, 3);
+  EXPECT_EQ(c.at(1, 2), (Rgb{10, 10, 10}));
+  EXPECT_EQ(c.at(2, 0), background_colour);  // gap
+  EXPECT_EQ(c.at(3, 0), (Rgb{20, 20, 20}));
+  EXPECT_EQ(c.at(3, 1), background_colour);  // padding below the shorter image
+}
+
+}  // namespace
+}  // namespace sph::io
