@@ -8,6 +8,18 @@ add_library(sph2d
   sph/neighbours/brute_force.cpp
   sph/neighbours/linked_cells.cpp
   sph/neighbours/quadtree.cpp
+  sph/time/integrators.cpp
+  sph/time/time_step.cpp
+  sph/solver/solver.cpp
+  sph/geometry/lattice.cpp
+  sph/scene/expression.cpp
+  sph/scene/scene_reader.cpp
+  sph/scene/scene_parser.cpp
+  sph/scene/scene_builder.cpp
+  sph/scene/builtin_scenes.cpp
+  sph/diagnostics/flow_diagnostics.cpp
+  sph/diagnostics/dam_break.cpp
+  sph/runner/run.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp
@@ -16,5 +28,5 @@ add_library(sph2d
 )
 target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d
-  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen JsonCpp::JsonCpp
+  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen JsonCpp::JsonCpp yaml-cpp
   PRIVATE sph_warnings ${VTK_LIBRARIES})

@@ -1,0 +1,125 @@
+// sph: the command line of sph2d. Thin by design: it reads the command line and the scene, hands
+// them to run_scene(), and reports. All physics lives in src/.
+//
+//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--quiet]
+//   sph scenes
+//   sph init SCENE > my_case.yaml
+
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "sph/runner/run.hpp"
+#include "sph/scene/builtin_scenes.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+void request_stop(int) { stop_requested = true; }
+
+struct SceneText {
+  std::string yaml, source;
+};
+
+// SCENE is a file if one exists at that path, else the name of a built-in scene.
+SceneText load_scene_text(const std::string& scene) {
+  if (std::filesystem::is_regular_file(scene)) {
+    std::ifstream in(scene);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) throw sph::SceneError(scene + ": cannot read the file");
+    return {text.str(), scene};
+  }
+  if (auto builtin = sph::find_builtin_scene(scene)) return {std::string(builtin->yaml), std::string(builtin->name)};
+  throw sph::SceneError("'" + scene + "' is neither a scene file nor a built-in scene (sph scenes lists them)");
+}
+
+int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
+        bool quiet) {
+  const SceneText text = load_scene_text(scene_name);
+  const sph::Scene scene = sph::parse_scene(text.yaml, text.source, sets);
+  if (threads > 0) omp_set_num_threads(threads);
+  const std::filesystem::path dir = out.empty() ? std::filesystem::path("out") / scene.name : out;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  if (!quiet)
+    std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), text.source.c_str(), dir.c_str(),
+                 omp_get_max_threads());
+  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested});
+  const Json::Value& s = result.summary;
+  std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
+               result.stable ? (result.interrupted ? "interrupted" : "done") : "UNSTABLE",
+               static_cast<unsigned long long>(s["fluid_particles"].asUInt64()),
+               static_cast<unsigned long long>(s["wall_particles"].asUInt64()),
+               static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
+               s["wall_seconds"].asDouble(), s["particle_steps_per_second"].asDouble());
+  if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
+  if (s.isMember("validation")) {
+    const Json::Value& v = s["validation"];
+    std::fprintf(stderr,
+                 "sph: Martin & Moyce front Z(T): RMS %.3f L, max %.3f L (%u points); after a delay of %.3f in T: RMS %.3f L\n"
+                 "sph: Martin & Moyce height H(tau): RMS %.3f, max %.3f (%u points)\n",
+                 v["front_vs_T"]["rms"].asDouble(), v["front_vs_T"]["max"].asDouble(), v["front_vs_T"]["points"].asUInt(),
+                 v["front_vs_T_best_delay"]["delay"].asDouble(), v["front_vs_T_best_delay"]["rms"].asDouble(),
+                 v["height_vs_tau"]["rms"].asDouble(), v["height_vs_tau"]["max"].asDouble(),
+                 v["height_vs_tau"]["points"].asUInt());
+  }
+  std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
+  if (result.interrupted) return 130;
+  return result.stable ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sph2d: weakly-compressible SPH for free-surface flows (2D)"};
+  app.require_subcommand(1);
+
+  std::string scene;
+  std::filesystem::path out;
+  int threads = 0;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scene (a YAML file or a built-in name)");
+  run_cmd->add_option("scene", scene, "scene file or built-in scene name (see: sph scenes)")->required();
+  run_cmd->add_option("--out", out, "output directory (default: out/<scene name>)");
+  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
+  run_cmd->add_flag("--quiet", quiet, "no progress line");
+
+  CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the built-in scenes");
+  std::string init_scene;
+  CLI::App* init_cmd = app.add_subcommand("init", "print a built-in scene as a YAML file to start from");
+  init_cmd->add_option("scene", init_scene, "built-in scene name")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run_cmd) return run(scene, out, threads, sets, quiet);
+    if (*scenes_cmd) {
+      for (const sph::BuiltinScene& s : sph::builtin_scenes())
+        std::printf("%-14s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
+      return 0;
+    }
+    if (*init_cmd) {
+      const auto s = sph::find_builtin_scene(init_scene);
+      if (!s) throw sph::SceneError("no built-in scene '" + init_scene + "' (sph scenes lists them)");
+      std::fwrite(s->yaml.data(), 1, s->yaml.size(), stdout);
+      return 0;
+    }
+  } catch (const sph::SceneError& e) {
+    std::fprintf(stderr, "sph: scene error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

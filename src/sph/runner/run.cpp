@@ -1,0 +1,316 @@
+#include "sph/runner/run.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "sph/diagnostics/dam_break.hpp"
+#include "sph/diagnostics/flow_diagnostics.hpp"
+#include "sph/io/csv_writer.hpp"
+#include "sph/io/json_output.hpp"
+#include "sph/io/particle_image.hpp"
+#include "sph/io/vtk_series_writer.hpp"
+
+namespace sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The time-ordered list of moments something is written: every output interval, every picture.
+class OutputSchedule {
+ public:
+  OutputSchedule(const Scene& scene) : interval_(scene.output.interval), end_(scene.end_time) {
+    pictures_ = scene.output.picture_times;
+    std::sort(pictures_.begin(), pictures_.end());
+  }
+  // The next moment after t (or end_time).
+  double next(double t) const {
+    double target = std::min(end_, (std::floor(t / interval_ + tolerance) + 1.0) * interval_);
+    for (double p : pictures_)
+      if (p > t + tolerance * interval_) {
+        target = std::min(target, p);
+        break;
+      }
+    return target;
+  }
+  bool is_output(double t) const { return near_multiple(t) || reached_end(t); }
+  bool reached_end(double t) const { return t >= end_ - tolerance * interval_; }
+  // Picture times reached by t and not drawn yet.
+  std::vector<double> pictures_due(double t) {
+    std::vector<double> due;
+    while (next_picture_ < pictures_.size() && pictures_[next_picture_] <= t + tolerance * interval_)
+      due.push_back(pictures_[next_picture_++]);
+    return due;
+  }
+
+ private:
+  static constexpr double tolerance = 1e-9;
+  bool near_multiple(double t) const {
+    const double k = std::round(t / interval_);
+    return std::abs(t - k * interval_) <= tolerance * interval_;
+  }
+  double interval_, end_;
+  std::vector<double> pictures_;
+  std::size_t next_picture_ = 0;
+};
+
+// The diagnostics.csv row, as named columns.
+struct Row {
+  double t;
+  std::size_t steps;
+  double dt;
+  TimeStepLimit limit;
+  FlowDiagnostics flow;
+  std::optional<DamBreakState> dam;
+};
+
+std::vector<std::string> csv_columns(bool dam_break) {
+  std::vector<std::string> c = {"t", "steps", "dt", "dt_limit", "fluid_particles"};
+  if (dam_break) c.insert(c.end(), {"front_x", "column_height"});
+  c.insert(c.end(), {"mass", "kinetic_energy", "potential_energy", "max_density_error", "min_pair_distance_over_dp",
+                     "wall_penetrations"});
+  return c;
+}
+
+std::vector<double> csv_values(const Row& r) {
+  std::vector<double> v = {r.t, static_cast<double>(r.steps), r.dt, static_cast<double>(r.limit),
+                           static_cast<double>(r.flow.fluid_particles)};
+  if (r.dam) v.insert(v.end(), {r.dam->front_x, r.dam->column_height});
+  v.insert(v.end(), {r.flow.mass, r.flow.kinetic_energy, r.flow.potential_energy, r.flow.max_density_error,
+                     r.flow.min_pair_distance_over_dp, static_cast<double>(r.flow.wall_penetrations)});
+  return v;
+}
+
+io::WorldBox picture_box(const Scene& scene) {
+  const Domain& d = scene.solver.domain;
+  double top = -std::numeric_limits<double>::infinity();
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0;
+  for (const FluidRegion& f : scene.fluids) {
+    top = std::max(top, f.shape.y1);
+    x0 = std::min(x0, f.shape.x0);
+    x1 = std::max(x1, f.shape.x1);
+    y0 = std::min(y0, f.shape.y0);
+  }
+  // The fluid's box, widened to the domain where that is finite; 1.5 x the fluid height upwards.
+  io::WorldBox box{x0, y0, x1, y0 + 1.5 * (top - y0)};
+  if (std::isfinite(d.x_min)) box.x0 = d.x_min;
+  if (std::isfinite(d.x_max)) box.x1 = d.x_max;
+  if (std::isfinite(d.y_min)) box.y0 = d.y_min;
+  if (std::isfinite(d.y_max)) box.y1 = std::min(box.y1, d.y_max);
+  return box;
+}
+
+std::string format_time_tag(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", t);
+  return buffer;
+}
+
+Json::Value comparison_json(const Comparison& c) {
+  Json::Value v;
+  v["rms"] = c.rms;
+  v["max"] = c.max;
+  v["points"] = static_cast<Json::UInt64>(c.points);
+  v["delay"] = c.delay;
+  return v;
+}
+
+// Validation of the dam break against Martin & Moyce (1952) from the output rows.
+Json::Value dam_break_validation(const Scene& scene, const std::vector<Row>& rows) {
+  const DamBreakAnalysis& a = *scene.dam_break;
+  const double g = std::hypot(scene.solver.gravity_x, scene.solver.gravity_y);
+  std::vector<double> T, Z, tau, H;
+  for (const Row& r : rows) {
+    T.push_back(r.t * std::sqrt(2.0 * g / a.L));
+    Z.push_back(r.dam->front_x / a.L);
+    tau.push_back(r.t * std::sqrt(g / a.L));
+    H.push_back(r.dam->column_height / a.column_height);
+  }
+  const double tank_length = scene.walls.empty() ? 1e300 : (scene.walls.front().interior.x1 - a.wall_x) / a.L;
+  Json::Value v;
+  v["reference"] = "Martin & Moyce (1952) Phil. Trans. R. Soc. A 244, Tables 2 and 6 (n^2 = 2)";
+  v["applicable"] = std::abs(a.column_height / a.L - 2.0) < 1e-9;
+  if (!v["applicable"].asBool())
+    v["note"] = "the tables are for a column of height 2L; this column is " + std::to_string(a.column_height / a.L) + " L";
+  v["front_vs_T"] = comparison_json(compare(T, Z, martin_moyce_front(), 0.0, tank_length));
+  const Comparison delayed = best_delay(T, Z, martin_moyce_front(), 0.5, tank_length);
+  v["front_vs_T_best_delay"] = comparison_json(delayed);
+  v["height_vs_tau"] = comparison_json(compare(tau, H, martin_moyce_height()));
+  // The same physical delay on the tau axis (tau = T / sqrt(2)).
+  v["height_vs_tau_same_delay"] = comparison_json(compare(tau, H, martin_moyce_height(), delayed.delay / std::sqrt(2.0)));
+  v["units"] = "front: Z = x/L against T = t sqrt(2g/L); height: H = eta/(2L) against tau = t sqrt(g/L)";
+  return v;
+}
+
+void print_progress(const Solver& solver, const Scene& scene, std::size_t particles, TimeStepLimit limit, double dt,
+                    double wall_seconds, bool to_terminal) {
+  const double rate = wall_seconds > 0.0 ? static_cast<double>(solver.steps()) / wall_seconds : 0.0;
+  const double sim_rate = wall_seconds > 0.0 ? solver.time() / wall_seconds : 0.0;
+  const double eta = sim_rate > 0.0 ? (scene.end_time - solver.time()) / sim_rate : 0.0;
+  std::fprintf(stderr, "%st = %.4f / %.4g s  step %zu  dt %.2e (%s)  %zu particles  %.0f steps/s  ETA %dm%02ds%s",
+               to_terminal ? "\r" : "", solver.time(), scene.end_time, solver.steps(), dt,
+               std::string(to_string(limit)).c_str(), particles, rate, static_cast<int>(eta) / 60,
+               static_cast<int>(eta) % 60, to_terminal ? "   " : "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+RunResult run_scene(const Scene& scene, const RunOptions& options) {
+  RunResult result;
+  ParticleStore store = build_particles(scene);
+  const std::size_t fluid_count = store.count(ParticleKind::fluid), wall_count = store.count(ParticleKind::wall);
+  Solver solver(store, scene.solver);
+
+  std::vector<TankInterior> tanks;
+  for (const TankWall& w : scene.walls) tanks.push_back({w.interior, w.closed_top});
+  std::optional<DamBreakGeometry> dam;
+  if (scene.dam_break) {
+    const DamBreakAnalysis& a = *scene.dam_break;
+    dam = DamBreakGeometry{a.L, a.column_height, a.wall_x, a.floor_y,
+                           scene.walls.empty() ? 1e300 : scene.walls.front().interior.x1 - a.wall_x};
+  }
+
+  std::unique_ptr<io::VtkSeriesWriter> vtk;
+  std::unique_ptr<io::CsvWriter> csv;
+  if (options.write_files) {
+    if (scene.output.vtk) vtk = std::make_unique<io::VtkSeriesWriter>(options.out_dir);
+    csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(dam.has_value()));
+  }
+  io::ParticleImageOptions picture;
+  picture.field = scene.output.picture_field;
+  picture.box = picture_box(scene);
+  picture.width = 900;
+  std::vector<io::RgbImage> pictures;
+  Json::Value picture_list(Json::arrayValue);
+
+  std::vector<Row> rows;
+  std::map<TimeStepLimit, std::size_t> limit_counts;
+  TimeStepLimit last_limit = scene.solver.time_step.adaptive ? TimeStepLimit::acoustic : TimeStepLimit::fixed;
+  double last_dt = 0.0;
+  const double total_particles = static_cast<double>(store.size());
+
+  auto record = [&]() {
+    Row row{solver.time(), solver.steps(), last_dt, last_limit,
+            measure_flow(store, solver.neighbours(), scene.solver.eos.rho0, scene.solver.gravity_x,
+                         scene.solver.gravity_y, scene.dp, tanks),
+            dam ? std::optional<DamBreakState>(measure_dam_break(store, *dam, scene.dp)) : std::nullopt};
+    rows.push_back(row);
+    if (csv) csv->write_row(csv_values(row));
+    if (vtk) vtk->write(store, solver.time());
+  };
+  OutputSchedule schedule(scene);
+  auto draw_pictures = [&]() {
+    for (double t : schedule.pictures_due(solver.time())) {
+      if (!options.write_files) continue;
+      io::RgbImage image = io::render_particles(store, picture);
+      const std::string name = scene.output.picture_field + "_t" + format_time_tag(t) + ".png";
+      io::write_png(options.out_dir / name, image);
+      const io::ColourRange range = io::colour_range(store, picture);
+      Json::Value p;
+      p["file"] = name;
+      p["time"] = t;
+      p["colour_min"] = range.min;
+      p["colour_max"] = range.max;
+      picture_list.append(p);
+      pictures.push_back(std::move(image));
+    }
+  };
+
+  const bool terminal = options.progress && isatty(STDERR_FILENO);
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last_progress = start;
+  record();
+  draw_pictures();
+  try {
+    while (!schedule.reached_end(solver.time())) {
+      if (options.stop_requested && options.stop_requested->load()) {
+        result.interrupted = true;
+        result.diagnosis = "interrupted at t = " + std::to_string(solver.time()) + " s";
+        break;
+      }
+      const StepReport step = solver.step(schedule.next(solver.time()) - solver.time());
+      last_dt = step.dt;
+      last_limit = step.limit;
+      ++limit_counts[step.limit];
+      if (schedule.is_output(solver.time())) record();
+      draw_pictures();
+      const Clock::time_point now = Clock::now();
+      if (options.progress && now - last_progress > std::chrono::milliseconds(terminal ? 500 : 10000)) {
+        print_progress(solver, scene, store.size(), step.limit, step.dt, std::chrono::duration<double>(now - start).count(),
+                       terminal);
+        last_progress = now;
+      }
+    }
+  } catch (const SimulationError& e) {
+    result.stable = false;
+    result.diagnosis = e.what();
+    record();  // the state that failed the check, for a look in ParaView
+
+  }
+  const double wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (options.progress) {
+    print_progress(solver, scene, store.size(), last_limit, last_dt, wall_seconds, terminal);
+    if (terminal) std::fprintf(stderr, "\n");
+  }
+  if (options.write_files && pictures.size() > 1)
+    io::write_png(options.out_dir / "pictures.png", io::side_by_side(pictures));
+
+  Json::Value& s = result.summary;
+  s["scene"] = scene.name;
+  s["source"] = scene.source;
+  s["fluid_particles"] = static_cast<Json::UInt64>(fluid_count);
+  s["wall_particles"] = static_cast<Json::UInt64>(wall_count);
+  s["steps"] = static_cast<Json::UInt64>(solver.steps());
+  s["sim_time"] = solver.time();
+  s["end_time"] = scene.end_time;
+  s["wall_seconds"] = wall_seconds;
+  s["threads"] = omp_get_max_threads();
+  s["particle_steps_per_second"] = wall_seconds > 0.0 ? total_particles * static_cast<double>(solver.steps()) / wall_seconds : 0.0;
+  s["kernel"] = std::string(kernel_name(scene.solver.kernel));
+  s["h_over_dp"] = scene.h_over_dp;
+  s["dp"] = scene.dp;
+  s["integrator"] = std::string(solver.integrator_name());
+  s["density"] = std::string(to_string(scene.solver.density));
+  s["neighbour_search"] = std::string(solver.neighbour_search_name());
+  s["c0"] = scene.solver.eos.c0;
+  s["viscosity"] = scene.solver.mu;
+  s["artificial_viscosity"] = scene.solver.artificial_viscosity;
+  for (const std::string& pass : solver.pass_names()) s["passes"].append(pass);
+  for (const auto& [limit, count] : limit_counts) s["dt_limits"][std::string(to_string(limit))] = static_cast<Json::UInt64>(count);
+  s["stable"] = result.stable;
+  s["interrupted"] = result.interrupted;
+  s["diagnosis"] = result.diagnosis;
+
+  // Stability measures over the whole run (the Fig. 3 comparison).
+  Json::Value& st = s["stability"];
+  double max_density_error = 0.0, min_distance = std::numeric_limits<double>::infinity();
+  std::size_t penetrations = 0;
+  for (const Row& r : rows) {
+    max_density_error = std::max(max_density_error, r.flow.max_density_error);
+    if (std::isfinite(r.flow.min_pair_distance_over_dp)) min_distance = std::min(min_distance, r.flow.min_pair_distance_over_dp);
+    penetrations = std::max(penetrations, r.flow.wall_penetrations);
+  }
+  st["max_density_error"] = max_density_error;
+  st["min_pair_distance_over_dp"] = std::isfinite(min_distance) ? min_distance : 0.0;
+  st["max_wall_penetrations"] = static_cast<Json::UInt64>(penetrations);
+  const double e0 = rows.front().flow.kinetic_energy + rows.front().flow.potential_energy;
+  const double e1 = rows.back().flow.kinetic_energy + rows.back().flow.potential_energy;
+  st["energy_change_over_initial_potential"] = e0 != 0.0 ? (e1 - e0) / std::abs(e0) : 0.0;
+  st["mass_change"] = rows.back().flow.mass - rows.front().flow.mass;
+
+  if (dam && rows.size() > 1) s["validation"] = dam_break_validation(scene, rows);
+  s["pictures"] = picture_list;
+  if (options.write_files) io::write_json(options.out_dir / "summary.json", s);
+  return result;
+}
+
+}  // namespace sph

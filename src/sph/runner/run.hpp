@@ -1,0 +1,37 @@
+#pragma once
+// Runs a scene from its particles to end_time and writes what a user looks at:
+//   particles.pvd + particles_NNNNNN.vtp   (ParaView)
+//   diagnostics.csv                        (one row per output time)
+//   <field>_t<time>.png, pictures.png      (particles coloured by a field, no ParaView needed)
+//   summary.json                           (counts, timing, stability, validation numbers)
+// A run that goes non-finite, loses fluid through a wall or is interrupted stops with a diagnosis
+// (terminal and summary.json) and keeps everything written so far.
+
+#include <json/value.h>
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "sph/scene/scene.hpp"
+
+namespace sph {
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  bool write_files = true;  // false: run and measure only (smoke tests)
+  bool progress = true;     // the progress line on the terminal
+  // Set from a signal handler to stop the run cleanly between steps.
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+struct RunResult {
+  bool stable = true;
+  bool interrupted = false;
+  std::string diagnosis;  // why the run stopped early; empty when it reached end_time
+  Json::Value summary;    // what summary.json holds
+};
+
+RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace sph

@@ -1,0 +1,152 @@
+#include "sph/scene/scene_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/scene/expression.hpp"
+
+namespace sph {
+
+namespace {
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+}  // namespace
+
+SceneSection::SceneSection(YAML::Node node, std::string path, std::shared_ptr<const SceneSource> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+  if (!node_.IsMap()) {
+    const std::string line = node_.Mark().line >= 0 ? ":" + std::to_string(node_.Mark().line + 1) : "";
+    throw SceneError(source_->name + line + ": '" + (path_.empty() ? "(top level)" : path_) +
+                     "': expected a mapping of keys, got " + describe(node_));
+  }
+}
+
+std::string SceneSection::where(const std::string& key) const {
+  const std::string full = key_path(key);
+  std::string location = source_->name;
+  const YAML::Node value = node_[key];
+  const YAML::Mark mark = value.IsDefined() ? value.Mark() : node_.Mark();
+  if (source_->overridden.count(full))
+    location = "--set " + full;
+  else if (mark.line >= 0)
+    location += ":" + std::to_string(mark.line + 1);
+  return location + ": '" + full + "'";
+}
+
+void SceneSection::fail(const std::string& key, const std::string& what) const {
+  throw SceneError(where(key) + ": " + what);
+}
+
+bool SceneSection::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+
+YAML::Node SceneSection::child(const std::string& key) const {
+  read_.insert(key);
+  return node_[key];
+}
+
+double SceneSection::scalar_number(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar()) fail(key, "expected a number, got " + describe(node));
+  double value;
+  try {
+    value = evaluate_expression(node.Scalar(), source_->parameters);
+  } catch (const ExpressionError& e) {
+    fail(key, e.what());
+  }
+  if (!std::isfinite(value)) fail(key, "'" + node.Scalar() + "' is not a finite number");
+  return value;
+}
+
+double SceneSection::number(const std::string& key) const {
+  if (!has(key)) {
+    read_.insert(key);
+    fail(key, "is required");
+  }
+  return scalar_number(child(key), key);
+}
+
+double SceneSection::number(const std::string& key, double fallback) const {
+  return has(key) ? scalar_number(child(key), key) : (read_.insert(key), fallback);
+}
+
+int SceneSection::integer(const std::string& key, int fallback) const {
+  const double value = number(key, fallback);
+  if (value != std::floor(value) || std::abs(value) > 1e9) fail(key, "expected a whole number");
+  return static_cast<int>(value);
+}
+
+std::string SceneSection::word(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) {
+    read_.insert(key);
+    return fallback;
+  }
+  const YAML::Node node = child(key);
+  if (!node.IsScalar()) fail(key, "expected a word, got " + describe(node));
+  return node.Scalar();
+}
+
+std::string SceneSection::choice(const std::string& key, std::initializer_list<const char*> choices,
+                                 const char* fallback) const {
+  const std::string value = word(key, fallback);
+  if (std::none_of(choices.begin(), choices.end(), [&](const char* c) { return value == c; })) {
+    std::string list;
+    for (const char* c : choices) list += (list.empty() ? "" : ", ") + std::string(c);
+    fail(key, "unknown value '" + value + "' (choose " + list + ")");
+  }
+  return value;
+}
+
+std::vector<double> SceneSection::number_list(const std::string& key) const {
+  const YAML::Node node = child(key);
+  if (!node.IsDefined() || node.IsNull()) return {};
+  if (!node.IsSequence()) fail(key, "expected a list of numbers, got " + describe(node));
+  std::vector<double> values;
+  for (const YAML::Node& item : node) values.push_back(scalar_number(item, key));
+  return values;
+}
+
+std::vector<double> SceneSection::numbers(const std::string& key, std::size_t count) const {
+  if (!has(key)) {
+    read_.insert(key);
+    fail(key, "is required (a list of " + std::to_string(count) + " numbers)");
+  }
+  std::vector<double> values = number_list(key);
+  if (values.size() != count)
+    fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(values.size()));
+  return values;
+}
+
+SceneSection SceneSection::section(const std::string& key) const {
+  const YAML::Node node = child(key);
+  return SceneSection(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map), key_path(key),
+                      source_);
+}
+
+std::vector<SceneSection> SceneSection::sections(const std::string& key) const {
+  const YAML::Node node = child(key);
+  std::vector<SceneSection> items;
+  if (!node.IsDefined() || node.IsNull()) return items;
+  if (!node.IsSequence()) fail(key, "expected a list, got " + describe(node));
+  for (std::size_t k = 0; k < node.size(); ++k)
+    items.emplace_back(node[k], key_path(key) + "." + std::to_string(k), source_);
+  return items;
+}
+
+void SceneSection::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (!read_.count(key)) {
+      std::string known;
+      for (const std::string& k : read_) known += (known.empty() ? "" : ", ") + k;
+      fail(key, "unknown key (known here: " + known + ")");
+    }
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,61 @@
+#pragma once
+// Typed, checked access to one mapping of a YAML scene file. Every value read is remembered, so
+// that finish() can refuse the keys nobody read (a misspelt key is an error, not a silent
+// default). Messages name the source, the line and the dotted key: "tank.yaml:12: 'fluid.0.c0': ...".
+// Numbers may be expressions of the scene's parameters (see expression.hpp).
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sph/scene/scene.hpp"
+
+namespace sph {
+
+struct SceneSource {
+  std::string name;                                      // file name, for messages
+  std::map<std::string, double, std::less<>> parameters;  // the names expressions may use
+  std::set<std::string> overridden;                       // dotted keys set by --set
+};
+
+class SceneSection {
+ public:
+  SceneSection(YAML::Node node, std::string path, std::shared_ptr<const SceneSource> source);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  int integer(const std::string& key, int fallback) const;
+  std::string word(const std::string& key, const std::string& fallback) const;
+  // A word from a closed set; the message lists the choices.
+  std::string choice(const std::string& key, std::initializer_list<const char*> choices, const char* fallback) const;
+  std::vector<double> numbers(const std::string& key, std::size_t count) const;  // exactly `count`
+  std::vector<double> number_list(const std::string& key) const;                 // any length
+  SceneSection section(const std::string& key) const;
+  std::vector<SceneSection> sections(const std::string& key) const;  // a list of mappings
+
+  // Throws for every key of this mapping that was never read.
+  void finish() const;
+
+  // "file:line: 'path.key'" for messages about a key of this section.
+  std::string where(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  YAML::Node child(const std::string& key) const;
+  double scalar_number(const YAML::Node& node, const std::string& key) const;
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const SceneSource> source_;
+  mutable std::set<std::string> read_;
+};
+
+}  // namespace sph

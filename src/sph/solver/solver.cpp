@@ -1,0 +1,154 @@
+#include "sph/solver/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+
+#include "sph/particles/spatial_sort.hpp"
+#include "sph/physics/momentum.hpp"
+#include "sph/physics/pressure.hpp"
+#include "sph/physics/rates.hpp"
+#include "sph/physics/summation_density.hpp"
+
+namespace sph {
+
+namespace {
+
+// Turns a run-time switch into a compile-time one: f(std::true_type{}) or f(std::false_type{}).
+template <class F>
+auto with_flag(bool flag, F&& f) {
+  return flag ? f(std::true_type{}) : f(std::false_type{});
+}
+
+template <class K>
+std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o) {
+  std::vector<std::unique_ptr<Pass>> passes;
+  const bool continuity = o.density == DensityForm::continuity;
+  const bool newtonian = o.mu > 0.0;
+  if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel));
+  passes.push_back(std::make_unique<PressurePass>(o.eos));
+  if (continuity || newtonian) {
+    with_flag(continuity, [&](auto c) {
+      with_flag(newtonian, [&](auto v) {
+        if constexpr (c.value || v.value) passes.push_back(std::make_unique<RatesPass<K, c.value, v.value>>(kernel));
+        return 0;
+      });
+      return 0;
+    });
+  }
+  const MomentumParameters momentum{o.gravity_x, o.gravity_y, o.mu, o.artificial_viscosity, o.eos.c0};
+  with_flag(newtonian, [&](auto v) {
+    with_flag(o.artificial_viscosity > 0.0, [&](auto av) {
+      passes.push_back(std::make_unique<MomentumPass<K, v.value, av.value>>(kernel, momentum));
+      return 0;
+    });
+    return 0;
+  });
+  return passes;
+}
+
+}  // namespace
+
+DensityForm parse_density_form(std::string_view name) {
+  if (name == "continuity") return DensityForm::continuity;
+  if (name == "summation") return DensityForm::summation;
+  throw std::invalid_argument("unknown density form '" + std::string(name) + "' (choose continuity or summation)");
+}
+
+std::string_view to_string(DensityForm form) { return form == DensityForm::continuity ? "continuity" : "summation"; }
+
+Solver::Solver(ParticleStore& store, SolverOptions options)
+    : store_(store),
+      options_(std::move(options)),
+      support_(kernel_support(options_.kernel)),
+      search_(make_neighbour_search(options_.neighbour_backend)),
+      integrator_(make_integrator(options_.integrator, options_.density == DensityForm::continuity)) {
+  integrator_->enable_fields(store_);
+  store_.enable(OptionalField::acceleration);
+  store_.enable(OptionalField::density_rate);
+  if (options_.mu > 0.0) store_.enable(OptionalField::strain_rate);
+  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_); }, options_.kernel);
+  options_.time_step.mu = options_.mu;
+  options_.time_step.artificial_viscosity = options_.artificial_viscosity;
+  evaluate();
+}
+
+Solver::~Solver() = default;
+
+std::vector<std::string> Solver::pass_names() const {
+  std::vector<std::string> names;
+  for (const auto& pass : passes_) names.emplace_back(pass->name());
+  return names;
+}
+
+void Solver::build_neighbours() {
+  search_->build(SearchInput{store_.x, store_.y, store_.h, support_}, neighbours_);
+}
+
+void Solver::evaluate() {
+  check_state();
+  build_neighbours();
+  for (auto& pass : passes_) pass->run(store_, neighbours_);
+}
+
+StepReport Solver::step(double max_dt) {
+  const TimeStepChoice choice = choose_time_step(store_, options_.time_step, options_.eos);
+  StepReport report{choice.dt, choice.limit};
+  if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
+  if (!(report.dt > 0.0) || !std::isfinite(report.dt)) {
+    std::ostringstream os;
+    os << "time step became " << report.dt << " (limit: " << to_string(choice.limit) << ") at t = " << time_;
+    throw SimulationError(os.str());
+  }
+
+  integrator_->predict(store_, report.dt);
+  if (options_.sort_interval > 0 && steps_ % static_cast<std::size_t>(options_.sort_interval) == 0) {
+    const double h_max = *std::max_element(store_.h.begin(), store_.h.end());
+    sort_by_cell(store_, support_ * h_max, sort_grid_);
+  }
+  build_neighbours();
+  for (auto& pass : passes_) pass->run(store_, neighbours_);
+  integrator_->correct(store_, report.dt);
+  time_ += report.dt;
+  ++steps_;
+  check_state();
+  return report;
+}
+
+void Solver::check_state() const {
+  const ParticleStore& s = store_;
+  const std::size_t n = s.size();
+  const Domain& d = options_.domain;
+  bool ok = true;
+#pragma omp parallel for reduction(&& : ok)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) &&
+                        std::isfinite(s.vy[i]) && std::isfinite(s.rho[i]) && s.rho[i] > 0.0;
+    ok = ok && finite && (s.kind[i] != ParticleKind::fluid || d.contains(s.x[i], s.y[i]));
+  }
+  if (ok) return;
+  // Name the first offender.
+  for (std::size_t i = 0; i < n; ++i) {
+    std::ostringstream os;
+    os.precision(6);
+    os << "at t = " << time_ << " s (step " << steps_ << "): particle id " << s.id[i] << " ("
+       << (s.kind[i] == ParticleKind::fluid ? "fluid" : "wall") << ") at (" << s.x[i] << ", " << s.y[i] << ")";
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+        !std::isfinite(s.rho[i])) {
+      os << " has a non-finite value: v = (" << s.vx[i] << ", " << s.vy[i] << "), rho = " << s.rho[i];
+      throw SimulationError(os.str());
+    }
+    if (!(s.rho[i] > 0.0)) {
+      os << " has non-positive density " << s.rho[i];
+      throw SimulationError(os.str());
+    }
+    if (s.kind[i] == ParticleKind::fluid && !d.contains(s.x[i], s.y[i])) {
+      os << " left the domain [" << d.x_min << ", " << d.x_max << "] x [" << d.y_min << ", " << d.y_max
+         << "]: fluid escaped through a wall";
+      throw SimulationError(os.str());
+    }
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,100 @@
+#pragma once
+// The WCSPH solver. It is assembled once from SolverOptions into
+//   neighbour search -> [summation density] -> Tait pressure -> [continuity / strain rate]
+//   -> momentum (+ the enabled viscous terms)
+// around an integrator (predict -> evaluate -> correct). What a scene does not enable is not in
+// the pipeline; pass_names() says what is.
+
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/kernels/kernels.hpp"
+#include "sph/neighbours/neighbour_search.hpp"
+#include "sph/particles/cell_grid.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/physics/equation_of_state.hpp"
+#include "sph/physics/pass.hpp"
+#include "sph/time/integrator.hpp"
+#include "sph/time/time_step.hpp"
+
+namespace sph {
+
+enum class DensityForm { continuity, summation };
+// "continuity" or "summation"; throws std::invalid_argument otherwise.
+DensityForm parse_density_form(std::string_view name);
+std::string_view to_string(DensityForm form);
+
+// A fluid particle outside this box stops the run: it has passed through a wall or escaped.
+struct Domain {
+  double x_min = -std::numeric_limits<double>::infinity(), x_max = std::numeric_limits<double>::infinity();
+  double y_min = -std::numeric_limits<double>::infinity(), y_max = std::numeric_limits<double>::infinity();
+  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+};
+
+struct SolverOptions {
+  Kernel kernel = CubicSpline{};
+  NeighbourBackend neighbour_backend = NeighbourBackend::linked_cells;
+  DensityForm density = DensityForm::continuity;
+  IntegratorKind integrator = IntegratorKind::verlet;
+  TaitEquationOfState eos;
+  double mu = 0.0;                    // dynamic viscosity; > 0 adds the Newtonian stress of (16)
+  double artificial_viscosity = 0.0;  // Monaghan's alpha; > 0 adds it
+  double gravity_x = 0.0, gravity_y = -9.81;
+  TimeStepOptions time_step;
+  int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
+  Domain domain;
+};
+
+// Thrown when the state becomes unphysical; what() is the diagnosis.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StepReport {
+  double dt;
+  TimeStepLimit limit;
+};
+
+class Solver {
+ public:
+  Solver(ParticleStore& store, SolverOptions options);
+  ~Solver();
+
+  // Evaluates the rates and pressure at the initial state (so that diagnostics and the first
+  // Verlet prediction have them). Called by the constructor.
+  void evaluate();
+
+  // One time step, at most max_dt long (to land on output times). Throws SimulationError when a
+  // value goes non-finite or a fluid particle leaves the domain; the store then holds the state
+  // that failed the check.
+  StepReport step(double max_dt = std::numeric_limits<double>::infinity());
+
+  double time() const { return time_; }
+  std::size_t steps() const { return steps_; }
+  const SolverOptions& options() const { return options_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  std::vector<std::string> pass_names() const;
+  std::string_view integrator_name() const { return integrator_->name(); }
+  std::string_view neighbour_search_name() const { return search_->name(); }
+
+ private:
+  void build_neighbours();
+  void check_state() const;
+
+  ParticleStore& store_;
+  SolverOptions options_;
+  double support_;
+  std::unique_ptr<NeighbourSearch> search_;
+  std::unique_ptr<Integrator> integrator_;
+  std::vector<std::unique_ptr<Pass>> passes_;
+  NeighbourList neighbours_;
+  CellGrid sort_grid_;
+  double time_ = 0.0;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace sph

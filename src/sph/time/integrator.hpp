@@ -1,0 +1,34 @@
+#pragma once
+// A time integrator advances the store across one step around a single evaluation of the rates
+// (ax, ay, drho_dt):  predict(dt) -> [passes evaluate the rates] -> correct(dt).
+// Fluid particles move; wall particles keep their position and velocity but their density follows
+// the continuity rate (dynamic boundary particles, Crespo 2008). With density by summation (18) the
+// passes set rho at every evaluation and the integrator leaves it alone.
+
+#include <memory>
+#include <string_view>
+
+#include "sph/particles/particle_store.hpp"
+
+namespace sph {
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual std::string_view name() const = 0;
+  // Allocates the fields the scheme keeps between steps.
+  virtual void enable_fields(ParticleStore& store) const = 0;
+  // Moves the store to the state at which this step's rates are evaluated.
+  virtual void predict(ParticleStore& store, double dt) = 0;
+  // Advances to the end of the step with the rates just evaluated; afterwards x, v and rho are the
+  // state at the new time.
+  virtual void correct(ParticleStore& store, double dt) = 0;
+};
+
+enum class IntegratorKind { leapfrog, verlet };
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, bool integrate_density = true);
+// "leapfrog" or "verlet"; throws std::invalid_argument otherwise.
+IntegratorKind parse_integrator(std::string_view name);
+std::string_view to_string(IntegratorKind kind);
+
+}  // namespace sph

@@ -1,0 +1,110 @@
+#include <stdexcept>
+#include <string>
+
+#include "sph/particles/parallel.hpp"
+#include "sph/time/leapfrog.hpp"
+#include "sph/time/verlet.hpp"
+
+namespace sph {
+
+namespace {
+bool moves(const ParticleStore& s, std::size_t i) { return s.kind[i] == ParticleKind::fluid; }
+}  // namespace
+
+void Leapfrog::enable_fields(ParticleStore& s) const {
+  s.enable(OptionalField::acceleration);
+  s.enable(OptionalField::density_rate);
+  s.enable(OptionalField::staggered);
+}
+
+void Leapfrog::predict(ParticleStore& s, double) {
+  // v^n and rho^n were set by the previous correct(); the first step starts from the initial state.
+  if (started_) return;
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vx_half[i] = s.vx[i];
+    s.vy_half[i] = s.vy[i];
+    s.rho_half[i] = s.rho[i];
+  }
+  started_ = true;
+}
+
+void Leapfrog::correct(ParticleStore& s, double dt) {
+  const double kick = 0.5 * (previous_dt_ + dt);
+  const std::size_t n = s.size();
+  if (integrate_density_) {
+    parallel_for_particles(n, [&](std::size_t i) {
+      s.rho_half[i] += kick * s.drho_dt[i];
+      s.rho[i] = s.rho_half[i] + 0.5 * dt * s.drho_dt[i];
+    });
+  }
+  parallel_for_particles(n, [&](std::size_t i) {
+    if (!moves(s, i)) return;
+    s.vx_half[i] += kick * s.ax[i];
+    s.vy_half[i] += kick * s.ay[i];
+    s.x[i] += dt * s.vx_half[i];
+    s.y[i] += dt * s.vy_half[i];
+    s.vx[i] = s.vx_half[i] + 0.5 * dt * s.ax[i];
+    s.vy[i] = s.vy_half[i] + 0.5 * dt * s.ay[i];
+  });
+  previous_dt_ = dt;
+}
+
+void Verlet::enable_fields(ParticleStore& s) const {
+  s.enable(OptionalField::acceleration);
+  s.enable(OptionalField::density_rate);
+  s.enable(OptionalField::step_start);
+}
+
+void Verlet::predict(ParticleStore& s, double dt) {
+  const double half = 0.5 * dt;
+  const std::size_t n = s.size();
+  if (integrate_density_) {
+    parallel_for_particles(n, [&](std::size_t i) {
+      s.rho_start[i] = s.rho[i];
+      s.rho[i] += half * s.drho_dt[i];
+    });
+  }
+  parallel_for_particles(n, [&](std::size_t i) {
+    s.vx_start[i] = s.vx[i];
+    s.vy_start[i] = s.vy[i];
+    if (!moves(s, i)) return;
+    s.x[i] += half * s.vx[i];
+    s.y[i] += half * s.vy[i];
+    s.vx[i] += half * s.ax[i];
+    s.vy[i] += half * s.ay[i];
+  });
+}
+
+void Verlet::correct(ParticleStore& s, double dt) {
+  const double half = 0.5 * dt;
+  const std::size_t n = s.size();
+  if (integrate_density_) {
+    parallel_for_particles(n, [&](std::size_t i) { s.rho[i] = s.rho_start[i] + dt * s.drho_dt[i]; });
+  }
+  parallel_for_particles(n, [&](std::size_t i) {
+    if (!moves(s, i)) return;
+    s.vx[i] = s.vx_start[i] + dt * s.ax[i];
+    s.vy[i] = s.vy_start[i] + dt * s.ay[i];
+    s.x[i] += half * s.vx[i];
+    s.y[i] += half * s.vy[i];
+  });
+}
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, bool integrate_density) {
+  switch (kind) {
+    case IntegratorKind::leapfrog: return std::make_unique<Leapfrog>(integrate_density);
+    case IntegratorKind::verlet: return std::make_unique<Verlet>(integrate_density);
+  }
+  throw std::invalid_argument("unknown integrator");
+}
+
+IntegratorKind parse_integrator(std::string_view name) {
+  if (name == "leapfrog") return IntegratorKind::leapfrog;
+  if (name == "verlet") return IntegratorKind::verlet;
+  throw std::invalid_argument("unknown integrator '" + std::string(name) + "' (choose verlet or leapfrog)");
+}
+
+std::string_view to_string(IntegratorKind kind) { return kind == IntegratorKind::leapfrog ? "leapfrog" : "verlet"; }
+
+}  // namespace sph
