@@ -11,6 +11,7 @@ add_library(sph2d
   sph/time/integrators.cpp
   sph/time/time_step.cpp
   sph/solver/solver.cpp
+  sph/geometry/shapes.cpp
   sph/geometry/lattice.cpp
   sph/scene/expression.cpp
   sph/scene/scene_reader.cpp
