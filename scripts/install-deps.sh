@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian packages sph2d builds against (as root; safe to run again).
+# Installs exactly the Debian packages sph2d builds against. Safe to run again: it installs only
+# what is missing, as root or through sudo.
 set -euo pipefail
 
 packages=(
   build-essential cmake        # compiler and build system
-  libeigen3-dev                # small fixed-size linear algebra
+  libeigen3-dev                # small dense linear algebra
   libomp-dev                   # OpenMP runtime (GCC brings its own libgomp; kept for clang builds)
   libvtk9-dev                  # .vtp/.pvd output for ParaView, PNG writer
   libjsoncpp-dev               # summary.json
@@ -12,7 +13,7 @@ packages=(
   libcli11-dev                 # command line
   libgtest-dev                 # unit tests
   libbenchmark-dev             # benchmarks
-  gnuplot-nox                  # validation plots (scripts/plot_validation.sh)
+  gnuplot-nox                  # validation plots (scripts/plot_dam_break.sh)
 )
 
 missing=()
@@ -23,10 +24,11 @@ if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all packages present"
   exit 0
 fi
+as_root=()
 if [ "$(id -u)" -ne 0 ]; then
-  echo "install-deps: missing ${missing[*]}; run as root (sudo $0)" >&2
-  exit 1
+  command -v sudo >/dev/null || { echo "install-deps: missing ${missing[*]}; run this script as root" >&2; exit 1; }
+  as_root=(sudo)
 fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: installing ${missing[*]}"
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"

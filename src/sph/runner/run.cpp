@@ -123,8 +123,10 @@ Json::Value comparison_json(const Comparison& c) {
   return v;
 }
 
-// Validation of the dam break against Martin & Moyce (1952) from the output rows.
-Json::Value dam_break_validation(const Scene& scene, const std::vector<Row>& rows) {
+// Validation of the dam break against Martin & Moyce (1952) from the output rows. With an output
+// directory, also writes the series in the experiment's variables for scripts/plot_dam_break.sh:
+// dam_break_validation.csv (simulation) and martin_moyce_front.csv / martin_moyce_height.csv.
+Json::Value dam_break_validation(const Scene& scene, const std::vector<Row>& rows, const std::filesystem::path* out_dir) {
   const DamBreakAnalysis& a = *scene.dam_break;
   const double g = std::hypot(scene.solver.gravity_x, scene.solver.gravity_y);
   std::vector<double> T, Z, tau, H;
@@ -133,6 +135,14 @@ Json::Value dam_break_validation(const Scene& scene, const std::vector<Row>& row
     Z.push_back(r.dam->front_x / a.L);
     tau.push_back(r.t * std::sqrt(g / a.L));
     H.push_back(r.dam->column_height / a.column_height);
+  }
+  if (out_dir) {
+    io::CsvWriter sim(*out_dir / "dam_break_validation.csv", {"T", "Z", "tau", "H"});
+    for (std::size_t k = 0; k < T.size(); ++k) sim.write_row({T[k], Z[k], tau[k], H[k]});
+    io::CsvWriter front(*out_dir / "martin_moyce_front.csv", {"T", "Z"});
+    for (const ExperimentPoint& e : martin_moyce_front()) front.write_row({e.time, e.value});
+    io::CsvWriter height(*out_dir / "martin_moyce_height.csv", {"tau", "H"});
+    for (const ExperimentPoint& e : martin_moyce_height()) height.write_row({e.time, e.value});
   }
   const double tank_length = scene.walls.empty() ? 1e300 : (scene.walls.front().interior.x1 - a.wall_x) / a.L;
   Json::Value v;
@@ -307,7 +317,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   st["energy_change_over_initial_potential"] = e0 != 0.0 ? (e1 - e0) / std::abs(e0) : 0.0;
   st["mass_change"] = rows.back().flow.mass - rows.front().flow.mass;
 
-  if (dam && rows.size() > 1) s["validation"] = dam_break_validation(scene, rows);
+  if (dam && rows.size() > 1)
+    s["validation"] = dam_break_validation(scene, rows, options.write_files ? &options.out_dir : nullptr);
   s["pictures"] = picture_list;
   if (options.write_files) io::write_json(options.out_dir / "summary.json", s);
   return result;

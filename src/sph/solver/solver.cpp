@@ -26,7 +26,7 @@ std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const Solver
   std::vector<std::unique_ptr<Pass>> passes;
   const bool continuity = o.density == DensityForm::continuity;
   const bool newtonian = o.mu > 0.0;
-  if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel));
+  if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel, o.eos.rho0));
   passes.push_back(std::make_unique<PressurePass>(o.eos));
   if (continuity || newtonian) {
     with_flag(continuity, [&](auto c) {
@@ -63,7 +63,8 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
       options_(std::move(options)),
       support_(kernel_support(options_.kernel)),
       search_(make_neighbour_search(options_.neighbour_backend)),
-      integrator_(make_integrator(options_.integrator, options_.density == DensityForm::continuity)) {
+      integrator_(make_integrator(options_.integrator,
+                                  {options_.density == DensityForm::continuity, options_.eos.rho0})) {
   integrator_->enable_fields(store_);
   store_.enable(OptionalField::acceleration);
   store_.enable(OptionalField::density_rate);
@@ -83,7 +84,11 @@ std::vector<std::string> Solver::pass_names() const {
 }
 
 void Solver::build_neighbours() {
-  search_->build(SearchInput{store_.x, store_.y, store_.h, support_}, neighbours_);
+  try {
+    search_->build(SearchInput{store_.x, store_.y, store_.h, support_}, neighbours_);
+  } catch (const std::invalid_argument& e) {
+    throw SimulationError("at t = " + std::to_string(time_) + " s (step " + std::to_string(steps_) + "): " + e.what());
+  }
 }
 
 void Solver::evaluate() {

@@ -2,7 +2,9 @@
 // A time integrator advances the store across one step around a single evaluation of the rates
 // (ax, ay, drho_dt):  predict(dt) -> [passes evaluate the rates] -> correct(dt).
 // Fluid particles move; wall particles keep their position and velocity but their density follows
-// the continuity rate (dynamic boundary particles, Crespo 2008). With density by summation (18) the
+// the continuity rate (dynamic boundary particles, Crespo 2008), never below rho0: a wall below rho0
+// would have negative pressure and suck fluid particles in (DualSPHysics clamps it the same way,
+// "to prevent absorption of fluid particles by boundaries"). With density by summation (18) the
 // passes set rho at every evaluation and the integrator leaves it alone.
 
 #include <memory>
@@ -11,6 +13,16 @@
 #include "sph/particles/particle_store.hpp"
 
 namespace sph {
+
+struct DensityIntegration {
+  bool enabled = true;      // false with density by summation
+  double wall_floor = 0.0;  // wall particles' density never drops below this (rho0)
+};
+
+// The new density of particle i: fluid as integrated, walls no lower than the floor.
+inline double integrated_density(const ParticleStore& s, std::size_t i, double rho, const DensityIntegration& d) {
+  return s.kind[i] == ParticleKind::fluid || rho >= d.wall_floor ? rho : d.wall_floor;
+}
 
 class Integrator {
  public:
@@ -26,7 +38,7 @@ class Integrator {
 };
 
 enum class IntegratorKind { leapfrog, verlet };
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, bool integrate_density = true);
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, DensityIntegration density = {});
 // "leapfrog" or "verlet"; throws std::invalid_argument otherwise.
 IntegratorKind parse_integrator(std::string_view name);
 std::string_view to_string(IntegratorKind kind);

@@ -32,10 +32,10 @@ void Leapfrog::predict(ParticleStore& s, double) {
 void Leapfrog::correct(ParticleStore& s, double dt) {
   const double kick = 0.5 * (previous_dt_ + dt);
   const std::size_t n = s.size();
-  if (integrate_density_) {
+  if (density_.enabled) {
     parallel_for_particles(n, [&](std::size_t i) {
-      s.rho_half[i] += kick * s.drho_dt[i];
-      s.rho[i] = s.rho_half[i] + 0.5 * dt * s.drho_dt[i];
+      s.rho_half[i] = integrated_density(s, i, s.rho_half[i] + kick * s.drho_dt[i], density_);
+      s.rho[i] = integrated_density(s, i, s.rho_half[i] + 0.5 * dt * s.drho_dt[i], density_);
     });
   }
   parallel_for_particles(n, [&](std::size_t i) {
@@ -59,10 +59,10 @@ void Verlet::enable_fields(ParticleStore& s) const {
 void Verlet::predict(ParticleStore& s, double dt) {
   const double half = 0.5 * dt;
   const std::size_t n = s.size();
-  if (integrate_density_) {
+  if (density_.enabled) {
     parallel_for_particles(n, [&](std::size_t i) {
       s.rho_start[i] = s.rho[i];
-      s.rho[i] += half * s.drho_dt[i];
+      s.rho[i] = integrated_density(s, i, s.rho[i] + half * s.drho_dt[i], density_);
     });
   }
   parallel_for_particles(n, [&](std::size_t i) {
@@ -79,8 +79,10 @@ void Verlet::predict(ParticleStore& s, double dt) {
 void Verlet::correct(ParticleStore& s, double dt) {
   const double half = 0.5 * dt;
   const std::size_t n = s.size();
-  if (integrate_density_) {
-    parallel_for_particles(n, [&](std::size_t i) { s.rho[i] = s.rho_start[i] + dt * s.drho_dt[i]; });
+  if (density_.enabled) {
+    parallel_for_particles(n, [&](std::size_t i) {
+      s.rho[i] = integrated_density(s, i, s.rho_start[i] + dt * s.drho_dt[i], density_);
+    });
   }
   parallel_for_particles(n, [&](std::size_t i) {
     if (!moves(s, i)) return;
@@ -91,10 +93,10 @@ void Verlet::correct(ParticleStore& s, double dt) {
   });
 }
 
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, bool integrate_density) {
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, DensityIntegration density) {
   switch (kind) {
-    case IntegratorKind::leapfrog: return std::make_unique<Leapfrog>(integrate_density);
-    case IntegratorKind::verlet: return std::make_unique<Verlet>(integrate_density);
+    case IntegratorKind::leapfrog: return std::make_unique<Leapfrog>(density);
+    case IntegratorKind::verlet: return std::make_unique<Verlet>(density);
   }
   throw std::invalid_argument("unknown integrator");
 }

@@ -14,14 +14,14 @@ namespace sph {
 
 class Leapfrog final : public Integrator {
  public:
-  explicit Leapfrog(bool integrate_density = true) : integrate_density_(integrate_density) {}
+  explicit Leapfrog(DensityIntegration density = {}) : density_(density) {}
   std::string_view name() const override { return "leapfrog"; }
   void enable_fields(ParticleStore& store) const override;
   void predict(ParticleStore& store, double dt) override;
   void correct(ParticleStore& store, double dt) override;
 
  private:
-  bool integrate_density_;
+  DensityIntegration density_;
   bool started_ = false;
   double previous_dt_ = 0.0;
 };

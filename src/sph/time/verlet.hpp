@@ -17,14 +17,14 @@ namespace sph {
 
 class Verlet final : public Integrator {
  public:
-  explicit Verlet(bool integrate_density = true) : integrate_density_(integrate_density) {}
+  explicit Verlet(DensityIntegration density = {}) : density_(density) {}
   std::string_view name() const override { return "verlet"; }
   void enable_fields(ParticleStore& store) const override;
   void predict(ParticleStore& store, double dt) override;
   void correct(ParticleStore& store, double dt) override;
 
  private:
-  bool integrate_density_;
+  DensityIntegration density_;
 };
 
 }  // namespace sph

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds (Release, warnings on) and runs the default test suite.
+# The long validation runs are left out here; scripts/validate.sh runs them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$(nproc)"
+ctest --test-dir build --output-on-failure -j "$(nproc)" -LE validation

@@ -1,0 +1,184 @@
+// Whole-solver tests: conservation, a hydrostatic column at rest, backend independence, and the
+// assembled pipeline holding exactly the enabled passes.
+#include "sph/solver/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sph/scene/scene.hpp"
+
+namespace sph {
+namespace {
+
+// A tank of width W holding water of depth H at rest (hydrostatic initial state).
+std::string hydrostatic_scene(double dp, const std::string& extra = "") {
+  return R"(
+name: hydrostatic
+parameters:
+  H: 0.4
+  W: 0.2
+  g: 9.81
+dp: )" + std::to_string(dp) + R"(
+kernel: gaussian
+integrator: verlet
+c0: 20*sqrt(g*H)
+viscosity: 1.0e-3
+gravity: [0, -g]
+fluid:
+  - rectangle: [0, 0, W, H]
+walls:
+  - tank: [0, 0, W, 1.5*H]
+    layers: 3
+)" + extra;
+}
+
+struct Totals {
+  double mass = 0, px = 0, py = 0;
+};
+Totals totals(const ParticleStore& s) {
+  Totals t;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    t.mass += s.m[i];
+    t.px += s.m[i] * s.vx[i];
+    t.py += s.m[i] * s.vy[i];
+  }
+  return t;
+}
+
+// A free blob of fluid (no walls, no gravity) with random velocities: every pair force of (16),
+// the artificial viscosity included, is antisymmetric, so total momentum is conserved to
+// round-off; mass is carried by the particles and exactly conserved.
+TEST(Solver, ConservesMassAndMomentumToRoundOff) {
+  const double dp = 0.01;
+  std::string yaml = R"(
+dp: 0.01
+kernel: cubic
+c0: 20
+viscosity: 1.0e-2
+artificial_viscosity: 0.1
+gravity: [0, 0]
+fluid:
+  - rectangle: [0, 0, 0.3, 0.2]
+    pressure: zero
+)";
+  Scene scene = parse_scene(yaml, "blob");
+  ParticleStore s = build_particles(scene);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> u(0.0, 0.5);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.vx[i] = u(rng);
+    s.vy[i] = u(rng);
+    s.x[i] += 0.1 * dp * u(rng);  // off the lattice, so the pair sums do not cancel by symmetry
+  }
+  const Totals before = totals(s);
+  Solver solver(s, scene.solver);
+  for (int k = 0; k < 500; ++k) solver.step();
+  const Totals after = totals(s);
+  const double momentum_scale = before.mass * 0.5;  // total mass x typical speed
+  EXPECT_EQ(after.mass, before.mass);
+  EXPECT_NEAR(after.px, before.px, 1e-12 * momentum_scale);
+  EXPECT_NEAR(after.py, before.py, 1e-12 * momentum_scale);
+}
+
+// Water at rest in a tank stays at rest: after 1 s (about 12 acoustic crossings of the depth)
+// the mean pressure of the bottom row of fluid is within 5% of rho g (H - dp/2), and the largest
+// speed is below 2% of sqrt(g H). Measured at this resolution: see the printed values.
+TEST(Solver, HydrostaticColumnStaysAtRest) {
+  const double dp = 0.02, H = 0.4, g = 9.81, rho0 = 1000.0;
+  Scene scene = parse_scene(hydrostatic_scene(dp), "hydrostatic");
+  ParticleStore s = build_particles(scene);
+  Solver solver(s, scene.solver);
+  while (solver.time() < 1.0) solver.step(1.0 - solver.time());
+  double bottom_p = 0.0, max_speed = 0.0;
+  int bottom = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != ParticleKind::fluid) continue;
+    max_speed = std::max(max_speed, std::hypot(s.vx[i], s.vy[i]));
+    if (s.y[i] < dp) {
+      bottom_p += s.p[i];
+      ++bottom;
+    }
+  }
+  ASSERT_GT(bottom, 0);
+  bottom_p /= bottom;
+  const double expected = rho0 * g * (H - 0.5 * dp);
+  std::printf("hydrostatic: bottom pressure %.1f Pa (expected %.1f, %+.2f%%), max speed %.4f m/s = %.3f%% sqrt(gH)\n",
+              bottom_p, expected, 100.0 * (bottom_p / expected - 1.0), max_speed, 100.0 * max_speed / std::sqrt(g * H));
+  EXPECT_NEAR(bottom_p, expected, 0.05 * expected);
+  EXPECT_LT(max_speed, 0.02 * std::sqrt(g * H));
+}
+
+// Neighbour lists are sorted by index, so both backends feed the passes the same pairs in the
+// same order: the runs are bitwise identical.
+TEST(Solver, LinkedCellsAndQuadtreeGiveBitwiseTheSameRun) {
+  Scene a = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"neighbour_search=linked_cells"});
+  Scene b = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"neighbour_search=quadtree"});
+  ParticleStore sa = build_particles(a), sb = build_particles(b);
+  // Stir it so that the flow is not trivial.
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (sa.kind[i] == ParticleKind::fluid) sa.vx[i] = sb.vx[i] = 0.3 * std::sin(17.0 * sa.y[i]);
+  Solver solver_a(sa, a.solver), solver_b(sb, b.solver);
+  for (int k = 0; k < 300; ++k) {
+    solver_a.step();
+    solver_b.step();
+  }
+  EXPECT_EQ(solver_a.time(), solver_b.time());
+  EXPECT_TRUE(sa.x == sb.x && sa.y == sb.y && sa.vx == sb.vx && sa.vy == sb.vy && sa.rho == sb.rho);
+}
+
+TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
+  auto passes = [](const std::vector<std::string>& sets) {
+    Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic", sets);
+    ParticleStore s = build_particles(scene);
+    return Solver(s, scene.solver).pass_names();
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(passes({}), (V{"tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
+  EXPECT_EQ(passes({"viscosity=0"}), (V{"tait_pressure", "continuity", "momentum_pressure"}));
+  EXPECT_EQ(passes({"viscosity=0", "density=summation"}), (V{"summation_density", "tait_pressure", "momentum_pressure"}));
+  EXPECT_EQ(passes({"density=summation", "artificial_viscosity=0.01"}),
+            (V{"summation_density", "tait_pressure", "strain_rate", "momentum_pressure_newtonian_artificial_viscosity"}));
+}
+
+// A wall particle whose neighbours move away keeps rho0 (never sucks fluid in).
+TEST(Solver, WallDensityNeverDropsBelowRho0) {
+  Scene scene = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"gravity=[0, 9.81]"});  // fluid falls up
+  ParticleStore s = build_particles(scene);
+  Solver solver(s, scene.solver);
+  for (int k = 0; k < 200; ++k) solver.step();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == ParticleKind::wall) {
+      ASSERT_GE(s.rho[i], 1000.0) << "wall particle " << s.id[i];
+    }
+}
+
+TEST(Solver, NonFiniteStateStopsWithDiagnosis) {
+  Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
+  ParticleStore s = build_particles(scene);
+  Solver solver(s, scene.solver);
+  s.rho[3] = std::nan("");  // as a broken equation of state would leave it
+  try {
+    solver.step();
+    FAIL() << "a NaN velocity went unnoticed";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Solver, FluidLeavingTheDomainStopsWithDiagnosis) {
+  Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
+  ParticleStore s = build_particles(scene);
+  Solver solver(s, scene.solver);
+  s.x[0] = 5.0;  // a fluid particle far outside the tank
+  try {
+    solver.step();
+    FAIL() << "an escaped particle went unnoticed";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sph
