@@ -1,13 +1,42 @@
 // Every backend must return exactly the brute-force neighbour set (STYLE: one typed suite, the
 // reference in src/ beside the backends).
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
+#include <numeric>
 #include <random>
 
 #include "sph/neighbours/brute_force.hpp"
+#include "sph/neighbours/gathered_particles.hpp"
 #include "sph/neighbours/linked_cells.hpp"
 #include "sph/neighbours/quadtree.hpp"
+
+// Every heap allocation of this test program is counted, to check that a rebuild makes none.
+namespace {
+std::atomic<std::size_t> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size > 0 ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, std::align_val_t align) {
+  ++allocations;
+  const auto a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+// Not inlined: GCC would then see free() on memory from operator new and warn.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace sph {
 namespace {
@@ -189,6 +218,118 @@ TYPED_TEST(NeighbourBackendTest, RebuildIsIdentical) {
   EXPECT_EQ(data, second.indices.data()) << "a rebuild at the same size reallocated the list";
 }
 
+// Lattices spaced at exactly the cutoff, at awkward scales and offsets: many pairs lie one
+// rounding error inside or outside the cutoff, and binning them into cells rounds too. The grid
+// once put such neighbours two cells apart and lost them.
+TYPED_TEST(NeighbourBackendTest, LatticeSpacedAtTheCutoff) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double dp = std::exp(10.0 * u(rng) - 7.0);
+    const double x0 = (u(rng) - 0.5) * std::exp(12.0 * u(rng) - 4.0);
+    const double y0 = (u(rng) - 0.5) * std::exp(12.0 * u(rng) - 4.0);
+    Cloud c;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 30; ++i) c.add(x0 + i * dp, y0 + j * dp, 0.5 * dp);  // cutoff = dp
+    SCOPED_TRACE("dp = " + std::to_string(dp) + ", x0 = " + std::to_string(x0));
+    this->expect_matches_brute_force(c, 2.0);
+  }
+}
+
+// A store reordered by search_order() is laid out as the backend scans it: the next build visits
+// it in index order and still finds the brute-force set.
+TYPED_TEST(NeighbourBackendTest, SearchOrderLaysOutTheStore) {
+  const Cloud c = random_cloud(3000, 1.0, 0.012, 8);
+  NeighbourList list;
+  this->backend.build(c.input(2.0), list);
+  const auto order = this->backend.search_order();
+  std::vector<std::uint32_t> sorted(order.begin(), order.end());
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint32_t> identity(c.x.size());
+  std::iota(identity.begin(), identity.end(), 0u);
+  ASSERT_EQ(sorted, identity) << "search_order() is not a permutation";
+  Cloud reordered;
+  for (const std::uint32_t i : order) reordered.add(c.x[i], c.y[i], c.h[i]);
+  this->backend.build(reordered.input(2.0), list);
+  const auto again = this->backend.search_order();
+  EXPECT_TRUE(std::equal(again.begin(), again.end(), identity.begin(), identity.end()));
+  this->expect_matches_brute_force(reordered, 2.0);
+}
+
+// Enough particles that every stage runs on two threads; the list must not depend on how many.
+// (No more threads than the default afterwards: libgomp's idle pool threads would slow the rest.)
+TYPED_TEST(NeighbourBackendTest, SameListOnOneAndTwoThreads) {
+  const Cloud c = random_cloud(20001, 1.0, 0.004, 4);
+  const int threads = omp_get_max_threads();
+  NeighbourList serial, parallel;
+  omp_set_num_threads(1);
+  this->backend.build(c.input(2.0), serial);
+  omp_set_num_threads(2);
+  this->backend.build(c.input(2.0), parallel);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(parallel.offsets, serial.offsets);
+  EXPECT_EQ(parallel.indices, serial.indices);
+  this->expect_matches_brute_force(c, 2.0);
+}
+
+// Once a backend has built a list for some particles, building it again allocates nothing.
+TYPED_TEST(NeighbourBackendTest, RebuildAllocatesNothing) {
+  const Cloud c = half_refined(40, 0.01, 0.013);
+  NeighbourList list;
+  this->backend.build(c.input(2.0), list);
+  const std::size_t before = allocations.load();
+  this->backend.build(c.input(2.0), list);
+  EXPECT_EQ(allocations.load(), before);
+}
+
+// The four-at-a-time inner loop keeps bitwise the pairs of the scalar within_support, including
+// pairs a rounding error from the cutoff.
+TEST(FindNeighboursInRun, MatchesWithinSupport) {
+  Cloud c = random_cloud(600, 1.0, 0.0, 12);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.02, 0.1);
+  for (double& h : c.h) h = u(rng);
+  for (int k = 0; k < 100; ++k) c.add(c.x[k] + 2.0 * 0.5 * (c.h[k] + c.h[k + 1]), c.y[k], c.h[k + 1]);
+  std::vector<std::uint32_t> identity(c.x.size());
+  std::iota(identity.begin(), identity.end(), 0u);
+  GatheredParticles p;
+  p.gather(c.input(2.0), identity);
+  std::vector<std::uint32_t> found(c.x.size()), expected;
+  for (std::size_t self = 0; self < c.x.size(); ++self) {
+    for (const std::size_t begin : {std::size_t{0}, std::size_t{3}}) {
+      expected.clear();
+      for (std::size_t j = begin; j < c.x.size(); ++j)
+        if (j != self && within_support(c.x[self] - c.x[j], c.y[self] - c.y[j], c.h[self], c.h[j], 2.0))
+          expected.push_back(static_cast<std::uint32_t>(j));
+      const std::size_t count = find_neighbours_in_run(p, self, begin, c.x.size(), 2.0, found.data());
+      ASSERT_EQ(std::vector<std::uint32_t>(found.begin(), found.begin() + count), expected) << "particle " << self;
+    }
+  }
+}
+
+// The counting sort behind the cell grid and the quadtree: stable, on one thread or two.
+TEST(BucketSort, StableOnOneAndTwoThreads) {
+  std::mt19937 rng(6);
+  std::vector<std::uint32_t> bucket_of(50000);
+  for (auto& b : bucket_of) b = static_cast<std::uint32_t>(rng() % 700);
+  std::vector<std::uint32_t> expected(bucket_of.size());
+  std::iota(expected.begin(), expected.end(), 0u);
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return bucket_of[a] < bucket_of[b]; });
+  const int threads = omp_get_max_threads();
+  for (const int t : {1, 2}) {
+    omp_set_num_threads(t);
+    BucketSort sort;
+    sort.sort(bucket_of, 700);
+    ASSERT_TRUE(std::equal(sort.order().begin(), sort.order().end(), expected.begin(), expected.end()));
+    ASSERT_EQ(sort.bucket_start().size(), 701u);
+    for (std::size_t b = 0; b < 700; ++b)
+      for (std::uint32_t k = sort.bucket_start()[b]; k < sort.bucket_start()[b + 1]; ++k)
+        ASSERT_EQ(bucket_of[sort.order()[k]], b);
+  }
+  omp_set_num_threads(threads);
+}
+
 TEST(LinkedCells, HugeBoxDoesNotAllocateHugeGrid) {
   Cloud c;
   c.add(-1e12, 0.0, 1e-3);
@@ -205,7 +346,9 @@ TEST(LinkedCells, GridIsSupportSizedForAnOrdinaryBox) {
   LinkedCellSearch search;
   NeighbourList list;
   search.build(c.input(2.0), list);
-  EXPECT_DOUBLE_EQ(search.grid().cell_size(), 0.026);
+  // The cutoff, enlarged by a few rounding errors of the binning (see CellGrid::build).
+  EXPECT_GE(search.grid().cell_size(), 0.026);
+  EXPECT_NEAR(search.grid().cell_size(), 0.026, 1e-12);
   EXPECT_LE(search.grid().cell_count(), CellGrid::max_cells(c.x.size()));
 }
 

@@ -1,8 +1,6 @@
 #pragma once
 // The reference backend: every pair is tested. O(N^2); the other backends are tested against it.
 
-#include <vector>
-
 #include "sph/neighbours/csr_builder.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
 
@@ -12,9 +10,9 @@ class BruteForceSearch final : public NeighbourSearch {
  public:
   std::string_view name() const override { return "brute_force"; }
   void build(const SearchInput& in, NeighbourList& out) override;
+  std::span<const std::uint32_t> search_order() const override { return {}; }
 
  private:
-  std::vector<std::uint32_t> identity_;
   CsrBuilder csr_;
 };
 

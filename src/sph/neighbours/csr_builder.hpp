@@ -1,16 +1,15 @@
 #pragma once
-// Parallel assembly of a NeighbourList, shared by the backends. A backend supplies the order in
-// which to visit particles (its spatial order, for locality) and a function that appends one
-// particle's neighbours to a buffer; the builder sorts each particle's neighbours, then lays the
-// lists out by particle index. Buffers persist between builds, so a build at steady state
-// allocates nothing.
+// Parallel assembly of a NeighbourList, shared by the backends. A backend splits its search into
+// work items (cells, tree leaves, particles) and supplies visit(item, writer), which writes the
+// neighbour lists of the item's particles, one list after another, into the thread's Writer.
+// The builder then lays the lists out by particle index. Buffers persist between builds, so a
+// build at steady state allocates nothing.
 
 #include <omp.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <span>
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
@@ -19,74 +18,108 @@ namespace sph {
 
 class CsrBuilder {
  public:
-  // find(i, buffer) appends the neighbours of particle i, in any order, to `buffer`.
-  // `order` must be a permutation of 0..n-1.
-  template <class Find>
-  void build(std::span<const std::uint32_t> order, Find&& find, NeighbourList& out) {
-    const std::size_t n = order.size();
-    count_.resize(n);
-    segment_start_.resize(n);
-    const int max_threads = omp_get_max_threads();
-    if (thread_buffers_.size() < static_cast<std::size_t>(max_threads)) thread_buffers_.resize(max_threads);
-    int threads_used = 1;
+  // One thread's lists, in the order it closed them. Aligned to a cache line: the writers of
+  // different threads must not share one.
+  class alignas(64) Writer {
+   public:
+    // Room for up to `count` more neighbours of the open list, valid until the next room().
+    // Write candidates there unconditionally and keep() those that are neighbours: branch-free.
+    std::uint32_t* room(std::size_t count) {
+      if (used_ + count > buffer_.size()) buffer_.resize(std::max(2 * buffer_.size(), used_ + count));
+      return buffer_.data() + used_;
+    }
+    void keep(std::size_t count) { used_ += count; }
+    // The open list is particle i's: sorts it and opens the next one.
+    void close(std::uint32_t i) {
+      sort_small(buffer_.data() + list_begin_, buffer_.data() + used_);
+      counts_[i] = static_cast<std::uint32_t>(used_ - list_begin_);
+      closed_.push_back(i);
+      list_begin_ = used_;
+    }
+
+   private:
+    friend class CsrBuilder;
+    void reset(std::uint32_t* counts) {
+      counts_ = counts;
+      closed_.clear();
+      used_ = list_begin_ = 0;
+    }
+
+    std::vector<std::uint32_t> buffer_;  // used as raw storage: grows, never shrinks
+    std::vector<std::uint32_t> closed_;  // the particle of each list in buffer_
+    std::size_t used_ = 0, list_begin_ = 0;
+    std::uint32_t* counts_ = nullptr;    // by particle index, shared by all writers
+  };
+
+  // Builds the lists of particles 0..n-1. visit(item, writer) is called once for each item in
+  // 0..items-1, in parallel; between them they must close every particle's list exactly once.
+  template <class Visit>
+  void build(std::size_t n, std::size_t items, Visit&& visit, NeighbourList& out) {
+    counts_.resize(n);
+    const std::size_t max_threads = static_cast<std::size_t>(omp_get_max_threads());
+    if (writers_.size() < max_threads) writers_.resize(max_threads);
+    for (Writer& w : writers_) w.reset(counts_.data());
+    // Items are dealt round-robin in chunks of neighbouring items: each thread gets some of every
+    // part of the domain, which balances uneven distributions, and the same items on every
+    // build, so its buffer stops growing once it has held its share.
+    const std::size_t chunk = std::max<std::size_t>(1, items / (64 * max_threads));
 
 #pragma omp parallel
     {
-      const int t = omp_get_thread_num();
-      const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-#pragma omp single
-      threads_used = static_cast<int>(threads);
-      std::vector<std::uint32_t>& buffer = thread_buffers_[t];
-      buffer.clear();
-      const std::size_t k0 = n * t / threads, k1 = n * (t + 1) / threads;
-      for (std::size_t k = k0; k < k1; ++k) {
-        const std::uint32_t i = order[k];
-        const std::size_t start = buffer.size();
-        find(i, buffer);
-        sort_small(buffer.data() + start, buffer.data() + buffer.size());
-        segment_start_[k] = start;
-        count_[i] = static_cast<std::uint32_t>(buffer.size() - start);
-      }
+      Writer& writer = writers_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static, chunk)
+      for (std::size_t item = 0; item < items; ++item) visit(item, writer);
     }
 
     out.offsets.resize(n + 1);
     out.offsets[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + count_[i];
+    for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + counts_[i];
     out.indices.resize(out.offsets[n]);
 
-    // Each thread's segments are copied by one task, so this works whatever team size we get.
-    const std::size_t segments = static_cast<std::size_t>(threads_used);
 #pragma omp parallel for schedule(static, 1)
-    for (std::size_t t = 0; t < segments; ++t) {
-      const std::uint32_t* buffer = thread_buffers_[t].data();
-      const std::size_t k0 = n * t / segments, k1 = n * (t + 1) / segments;
-      for (std::size_t k = k0; k < k1; ++k) {
-        const std::uint32_t i = order[k];
-        if (count_[i] == 0) continue;
-        std::memcpy(out.indices.data() + out.offsets[i], buffer + segment_start_[k],
-                    count_[i] * sizeof(std::uint32_t));
+    for (std::size_t t = 0; t < writers_.size(); ++t) {
+      const std::uint32_t* list = writers_[t].buffer_.data();
+      for (const std::uint32_t i : writers_[t].closed_) {
+        std::copy_n(list, counts_[i], out.indices.data() + out.offsets[i]);
+        list += counts_[i];
       }
     }
   }
 
  private:
-  // Insertion sort: neighbour lists are short and, for a cell-sorted store, already in order.
+  // Lists from a cell-sorted store come out sorted, or as a few sorted runs, which insertion sort
+  // handles in near-linear time. Other lists are close to random: there a rank sort (each value
+  // goes to the place given by the count of smaller ones; the values are distinct) is about twice
+  // as fast, having no data-dependent branch, while insertion sort mispredicts once per element.
+  // The count of descending steps tells the two cases apart.
   static void sort_small(std::uint32_t* first, std::uint32_t* last) {
-    if (last - first > 64) {
+    const std::ptrdiff_t n = last - first;
+    std::ptrdiff_t descents = 0;
+    for (std::ptrdiff_t a = 1; a < n; ++a) descents += first[a] < first[a - 1];
+    if (descents == 0) return;
+    constexpr std::ptrdiff_t rank_sort_max = 64;
+    if (n > rank_sort_max) {
       std::sort(first, last);
-      return;
-    }
-    for (std::uint32_t* a = first + 1; a < last; ++a) {
-      const std::uint32_t v = *a;
-      std::uint32_t* b = a;
-      for (; b > first && *(b - 1) > v; --b) *b = *(b - 1);
-      *b = v;
+    } else if (6 * descents <= n) {
+      for (std::uint32_t* a = first + 1; a < last; ++a) {
+        const std::uint32_t v = *a;
+        std::uint32_t* b = a;
+        for (; b > first && *(b - 1) > v; --b) *b = *(b - 1);
+        *b = v;
+      }
+    } else {
+      std::uint32_t sorted[rank_sort_max];
+      for (std::ptrdiff_t a = 0; a < n; ++a) {
+        std::ptrdiff_t rank = 0;
+        for (std::ptrdiff_t b = 0; b < n; ++b) rank += first[b] < first[a];
+        sorted[rank] = first[a];
+      }
+      std::copy(sorted, sorted + n, first);
     }
   }
 
-  std::vector<std::vector<std::uint32_t>> thread_buffers_;
-  std::vector<std::size_t> segment_start_;  // by visit position k
-  std::vector<std::uint32_t> count_;        // by particle index i
+  std::vector<Writer> writers_;        // one per thread
+  std::vector<std::uint32_t> counts_;  // list length by particle index
 };
 
 }  // namespace sph

@@ -4,10 +4,9 @@
 // three cells of one grid row are one contiguous run of the sorted arrays, so each particle scans
 // three runs of memory.
 
-#include <vector>
-
 #include "sph/particles/cell_grid.hpp"
 #include "sph/neighbours/csr_builder.hpp"
+#include "sph/neighbours/gathered_particles.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
 
 namespace sph {
@@ -16,12 +15,14 @@ class LinkedCellSearch final : public NeighbourSearch {
  public:
   std::string_view name() const override { return "linked_cells"; }
   void build(const SearchInput& in, NeighbourList& out) override;
+  // Row-major cell order: the order sort_by_cell gives with the cell size support * h_max.
+  std::span<const std::uint32_t> search_order() const override { return grid_.order(); }
 
   const CellGrid& grid() const { return grid_; }
 
  private:
   CellGrid grid_;
-  std::vector<double> sorted_x_, sorted_y_, sorted_h_;  // gathered in cell order, for locality
+  GatheredParticles particles_;  // in cell order
   CsrBuilder csr_;
 };
 

@@ -7,6 +7,7 @@
 // (within_support), so they return bitwise the same set.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -37,6 +38,11 @@ class NeighbourSearch {
   // grown to the working size, a build allocates nothing. Throws std::invalid_argument on a
   // non-finite position or a non-positive smoothing length, naming the particle.
   virtual void build(const SearchInput& in, NeighbourList& out) = 0;
+  // The order the last build visited the particles in: position k held particle order()[k];
+  // empty for a backend without a spatial order. Reordering the store by it
+  // (ParticleStore::reorder) lays the particles out as this backend scans them, so the next
+  // build's lists come out sorted without sorting and the pair loops walk memory forwards.
+  virtual std::span<const std::uint32_t> search_order() const = 0;
 };
 
 enum class NeighbourBackend { brute_force, linked_cells, quadtree };

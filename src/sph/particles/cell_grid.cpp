@@ -1,10 +1,58 @@
 #include "sph/particles/cell_grid.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace sph {
+
+void BucketSort::sort(std::span<const std::uint32_t> bucket_of, std::size_t buckets) {
+  const std::size_t n = bucket_of.size();
+  // Every thread clears and scans counters for all buckets, so a thread pays off only with enough
+  // items, and many per bucket; the cap also keeps the counters' memory O(n).
+  constexpr std::size_t min_items_per_thread = 8192;
+  const std::size_t threads =
+      std::clamp<std::size_t>(std::min(n / min_items_per_thread, 4 * n / std::max<std::size_t>(buckets, 1)), 1,
+                              static_cast<std::size_t>(omp_get_max_threads()));
+  order_.resize(n);
+  bucket_start_.resize(buckets + 1);
+  thread_offsets_.resize(threads * buckets);
+
+#pragma omp parallel num_threads(static_cast<int>(threads))
+  {
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i0 = n * t / team, i1 = n * (t + 1) / team;
+    std::uint32_t* offsets = thread_offsets_.data() + t * buckets;
+    std::fill(offsets, offsets + buckets, 0u);
+    for (std::size_t i = i0; i < i1; ++i) ++offsets[bucket_of[i]];
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < buckets; ++b) {
+      std::uint32_t total = 0;
+      for (std::size_t s = 0; s < team; ++s) total += thread_offsets_[s * buckets + b];
+      bucket_start_[b + 1] = total;
+    }
+#pragma omp single
+    {
+      bucket_start_[0] = 0;
+      for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+    }
+    // Within a bucket, thread s's items go after those of the threads before it: stable.
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < buckets; ++b) {
+      std::uint32_t position = bucket_start_[b];
+      for (std::size_t s = 0; s < team; ++s) {
+        const std::uint32_t count = thread_offsets_[s * buckets + b];
+        thread_offsets_[s * buckets + b] = position;
+        position += count;
+      }
+    }
+    for (std::size_t i = i0; i < i1; ++i) order_[offsets[bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+}
 
 void CellGrid::build(std::span<const double> x, std::span<const double> y, double min_cell_size) {
   const std::size_t n = x.size();
@@ -29,6 +77,14 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
     cells_x = std::floor((x_max - x_min) / cell) + 1.0;
     cells_y = std::floor((y_max - y_min) / cell) + 1.0;
   }
+  // Binning rounds: q = (x - x0) * (1 / cell) is off by about 3 ulps of q, so two points a
+  // rounding error closer than min_cell_size could land two cells apart (a lattice spaced at
+  // exactly the cutoff lost pairs that way). Cells larger by 8 epsilon (q_max + 1), relative, rule
+  // that out.
+  const double q_max = std::max(cells_x, cells_y);
+  cell *= 1.0 + 8.0 * std::numeric_limits<double>::epsilon() * (q_max + 1.0);
+  cells_x = std::floor((x_max - x_min) / cell) + 1.0;
+  cells_y = std::floor((y_max - y_min) / cell) + 1.0;
   cell_size_ = cell;
   x0_ = x_min;
   y0_ = y_min;
@@ -45,15 +101,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
     cell_of_[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
   }
 
-  // Counting sort: stable, so particles inside a cell stay in index order.
-  cell_start_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[cell_start_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  // The scatter advanced each start to the next cell's start; shift back by one cell.
-  for (std::size_t c = cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+  sort_.sort(cell_of_, cells);
 }
 
 }  // namespace sph
