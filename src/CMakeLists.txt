@@ -21,6 +21,7 @@ add_library(sph2d
   sph/diagnostics/flow_diagnostics.cpp
   sph/diagnostics/dam_break.cpp
   sph/runner/run.cpp
+  sph/runner/probes.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp

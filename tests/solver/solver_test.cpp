@@ -64,7 +64,8 @@ fluid:
     pressure: zero
 )";
   Scene scene = parse_scene(yaml, "blob");
-  ParticleStore s = build_particles(scene);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& s = built.particles;
   std::mt19937 rng(1);
   std::normal_distribution<double> u(0.0, 0.5);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -73,7 +74,7 @@ fluid:
     s.x[i] += 0.1 * dp * u(rng);  // off the lattice, so the pair sums do not cancel by symmetry
   }
   const Totals before = totals(s);
-  Solver solver(s, scene.solver);
+  Solver solver(s, built.solver);
   for (int k = 0; k < 500; ++k) solver.step();
   const Totals after = totals(s);
   const double momentum_scale = before.mass * 0.5;  // total mass x typical speed
@@ -88,8 +89,9 @@ fluid:
 TEST(Solver, HydrostaticColumnStaysAtRest) {
   const double dp = 0.02, H = 0.4, g = 9.81, rho0 = 1000.0;
   Scene scene = parse_scene(hydrostatic_scene(dp), "hydrostatic");
-  ParticleStore s = build_particles(scene);
-  Solver solver(s, scene.solver);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& s = built.particles;
+  Solver solver(s, built.solver);
   while (solver.time() < 1.0) solver.step(1.0 - solver.time());
   double bottom_p = 0.0, max_speed = 0.0;
   int bottom = 0;
@@ -115,11 +117,12 @@ TEST(Solver, HydrostaticColumnStaysAtRest) {
 TEST(Solver, LinkedCellsAndQuadtreeGiveBitwiseTheSameRun) {
   Scene a = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"neighbour_search=linked_cells"});
   Scene b = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"neighbour_search=quadtree"});
-  ParticleStore sa = build_particles(a), sb = build_particles(b);
+  BuiltScene built_a = build_scene(a), built_b = build_scene(b);
+  ParticleStore &sa = built_a.particles, &sb = built_b.particles;
   // Stir it so that the flow is not trivial.
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (sa.kind[i] == ParticleKind::fluid) sa.vx[i] = sb.vx[i] = 0.3 * std::sin(17.0 * sa.y[i]);
-  Solver solver_a(sa, a.solver), solver_b(sb, b.solver);
+  Solver solver_a(sa, built_a.solver), solver_b(sb, built_b.solver);
   for (int k = 0; k < 300; ++k) {
     solver_a.step();
     solver_b.step();
@@ -131,8 +134,9 @@ TEST(Solver, LinkedCellsAndQuadtreeGiveBitwiseTheSameRun) {
 TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
   auto passes = [](const std::vector<std::string>& sets) {
     Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic", sets);
-    ParticleStore s = build_particles(scene);
-    return Solver(s, scene.solver).pass_names();
+    BuiltScene built = build_scene(scene);
+    ParticleStore& s = built.particles;
+    return Solver(s, built.solver).pass_names();
   };
   using V = std::vector<std::string>;
   EXPECT_EQ(passes({}), (V{"tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
@@ -145,8 +149,9 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
 // A wall particle whose neighbours move away keeps rho0 (never sucks fluid in).
 TEST(Solver, WallDensityNeverDropsBelowRho0) {
   Scene scene = parse_scene(hydrostatic_scene(0.02), "hydrostatic", {"gravity=[0, 9.81]"});  // fluid falls up
-  ParticleStore s = build_particles(scene);
-  Solver solver(s, scene.solver);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& s = built.particles;
+  Solver solver(s, built.solver);
   for (int k = 0; k < 200; ++k) solver.step();
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.kind[i] == ParticleKind::wall) {
@@ -156,8 +161,9 @@ TEST(Solver, WallDensityNeverDropsBelowRho0) {
 
 TEST(Solver, NonFiniteStateStopsWithDiagnosis) {
   Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
-  ParticleStore s = build_particles(scene);
-  Solver solver(s, scene.solver);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& s = built.particles;
+  Solver solver(s, built.solver);
   s.rho[3] = std::nan("");  // as a broken equation of state would leave it
   try {
     solver.step();
@@ -169,8 +175,9 @@ TEST(Solver, NonFiniteStateStopsWithDiagnosis) {
 
 TEST(Solver, FluidLeavingTheDomainStopsWithDiagnosis) {
   Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
-  ParticleStore s = build_particles(scene);
-  Solver solver(s, scene.solver);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& s = built.particles;
+  Solver solver(s, built.solver);
   s.x[0] = 5.0;  // a fluid particle far outside the tank
   try {
     solver.step();

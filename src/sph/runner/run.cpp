@@ -11,12 +11,12 @@
 #include <memory>
 #include <optional>
 
-#include "sph/diagnostics/dam_break.hpp"
 #include "sph/diagnostics/flow_diagnostics.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/json_output.hpp"
 #include "sph/io/particle_image.hpp"
 #include "sph/io/vtk_series_writer.hpp"
+#include "sph/runner/probes.hpp"
 
 namespace sph {
 
@@ -69,12 +69,14 @@ struct Row {
   double dt;
   TimeStepLimit limit;
   FlowDiagnostics flow;
-  std::optional<DamBreakState> dam;
+  std::size_t removed;
+  std::vector<double> probe;  // the analysis' own columns
 };
 
-std::vector<std::string> csv_columns(bool dam_break) {
-  std::vector<std::string> c = {"t", "steps", "dt", "dt_limit", "fluid_particles"};
-  if (dam_break) c.insert(c.end(), {"front_x", "column_height"});
+std::vector<std::string> csv_columns(const Probe* probe) {
+  std::vector<std::string> c = {"t", "steps", "dt", "dt_limit", "fluid_particles", "removed_particles"};
+  if (probe)
+    for (const std::string& name : probe->columns()) c.push_back(name);
   c.insert(c.end(), {"mass", "kinetic_energy", "potential_energy", "max_density_error", "min_pair_distance_over_dp",
                      "wall_penetrations"});
   return c;
@@ -82,8 +84,8 @@ std::vector<std::string> csv_columns(bool dam_break) {
 
 std::vector<double> csv_values(const Row& r) {
   std::vector<double> v = {r.t, static_cast<double>(r.steps), r.dt, static_cast<double>(r.limit),
-                           static_cast<double>(r.flow.fluid_particles)};
-  if (r.dam) v.insert(v.end(), {r.dam->front_x, r.dam->column_height});
+                           static_cast<double>(r.flow.fluid_particles), static_cast<double>(r.removed)};
+  v.insert(v.end(), r.probe.begin(), r.probe.end());
   v.insert(v.end(), {r.flow.mass, r.flow.kinetic_energy, r.flow.potential_energy, r.flow.max_density_error,
                      r.flow.min_pair_distance_over_dp, static_cast<double>(r.flow.wall_penetrations)});
   return v;
@@ -94,10 +96,11 @@ io::WorldBox picture_box(const Scene& scene) {
   double top = -std::numeric_limits<double>::infinity();
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0;
   for (const FluidRegion& f : scene.fluids) {
-    top = std::max(top, f.shape.y1);
-    x0 = std::min(x0, f.shape.x0);
-    x1 = std::max(x1, f.shape.x1);
-    y0 = std::min(y0, f.shape.y0);
+    const Rectangle b = bounding_box(f.shape);
+    top = std::max(top, b.y1);
+    x0 = std::min(x0, b.x0);
+    x1 = std::max(x1, b.x1);
+    y0 = std::min(y0, b.y0);
   }
   // The fluid's box, widened to the domain where that is finite; 1.5 x the fluid height upwards.
   io::WorldBox box{x0, y0, x1, y0 + 1.5 * (top - y0)};
@@ -112,52 +115,6 @@ std::string format_time_tag(double t) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", t);
   return buffer;
-}
-
-Json::Value comparison_json(const Comparison& c) {
-  Json::Value v;
-  v["rms"] = c.rms;
-  v["max"] = c.max;
-  v["points"] = static_cast<Json::UInt64>(c.points);
-  v["delay"] = c.delay;
-  return v;
-}
-
-// Validation of the dam break against Martin & Moyce (1952) from the output rows. With an output
-// directory, also writes the series in the experiment's variables for scripts/plot_dam_break.sh:
-// dam_break_validation.csv (simulation) and martin_moyce_front.csv / martin_moyce_height.csv.
-Json::Value dam_break_validation(const Scene& scene, const std::vector<Row>& rows, const std::filesystem::path* out_dir) {
-  const DamBreakAnalysis& a = *scene.dam_break;
-  const double g = std::hypot(scene.solver.gravity_x, scene.solver.gravity_y);
-  std::vector<double> T, Z, tau, H;
-  for (const Row& r : rows) {
-    T.push_back(r.t * std::sqrt(2.0 * g / a.L));
-    Z.push_back(r.dam->front_x / a.L);
-    tau.push_back(r.t * std::sqrt(g / a.L));
-    H.push_back(r.dam->column_height / a.column_height);
-  }
-  if (out_dir) {
-    io::CsvWriter sim(*out_dir / "dam_break_validation.csv", {"T", "Z", "tau", "H"});
-    for (std::size_t k = 0; k < T.size(); ++k) sim.write_row({T[k], Z[k], tau[k], H[k]});
-    io::CsvWriter front(*out_dir / "martin_moyce_front.csv", {"T", "Z"});
-    for (const ExperimentPoint& e : martin_moyce_front()) front.write_row({e.time, e.value});
-    io::CsvWriter height(*out_dir / "martin_moyce_height.csv", {"tau", "H"});
-    for (const ExperimentPoint& e : martin_moyce_height()) height.write_row({e.time, e.value});
-  }
-  const double tank_length = scene.walls.empty() ? 1e300 : (scene.walls.front().interior.x1 - a.wall_x) / a.L;
-  Json::Value v;
-  v["reference"] = "Martin & Moyce (1952) Phil. Trans. R. Soc. A 244, Tables 2 and 6 (n^2 = 2)";
-  v["applicable"] = std::abs(a.column_height / a.L - 2.0) < 1e-9;
-  if (!v["applicable"].asBool())
-    v["note"] = "the tables are for a column of height 2L; this column is " + std::to_string(a.column_height / a.L) + " L";
-  v["front_vs_T"] = comparison_json(compare(T, Z, martin_moyce_front(), 0.0, tank_length));
-  const Comparison delayed = best_delay(T, Z, martin_moyce_front(), 0.5, tank_length);
-  v["front_vs_T_best_delay"] = comparison_json(delayed);
-  v["height_vs_tau"] = comparison_json(compare(tau, H, martin_moyce_height()));
-  // The same physical delay on the tau axis (tau = T / sqrt(2)).
-  v["height_vs_tau_same_delay"] = comparison_json(compare(tau, H, martin_moyce_height(), delayed.delay / std::sqrt(2.0)));
-  v["units"] = "front: Z = x/L against T = t sqrt(2g/L); height: H = eta/(2L) against tau = t sqrt(g/L)";
-  return v;
 }
 
 void print_progress(const Solver& solver, const Scene& scene, std::size_t particles, TimeStepLimit limit, double dt,
@@ -176,29 +133,27 @@ void print_progress(const Solver& solver, const Scene& scene, std::size_t partic
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
-  ParticleStore store = build_particles(scene);
+  BuiltScene built = build_scene(scene);
+  ParticleStore& store = built.particles;
   const std::size_t fluid_count = store.count(ParticleKind::fluid), wall_count = store.count(ParticleKind::wall);
-  Solver solver(store, scene.solver);
+  Solver solver(store, built.solver);
+  const std::unique_ptr<Probe> probe = make_probe(scene);
 
   std::vector<TankInterior> tanks;
-  for (const TankWall& w : scene.walls) tanks.push_back({w.interior, w.closed_top});
-  std::optional<DamBreakGeometry> dam;
-  if (scene.dam_break) {
-    const DamBreakAnalysis& a = *scene.dam_break;
-    dam = DamBreakGeometry{a.L, a.column_height, a.wall_x, a.floor_y,
-                           scene.walls.empty() ? 1e300 : scene.walls.front().interior.x1 - a.wall_x};
-  }
+  for (const Wall& w : scene.walls)
+    if (const auto* tank = std::get_if<TankWalls>(&w.shape)) tanks.push_back({tank->interior, tank->closed_top});
 
   std::unique_ptr<io::VtkSeriesWriter> vtk;
   std::unique_ptr<io::CsvWriter> csv;
   if (options.write_files) {
     if (scene.output.vtk) vtk = std::make_unique<io::VtkSeriesWriter>(options.out_dir);
-    csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(dam.has_value()));
+    csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(probe.get()));
   }
   io::ParticleImageOptions picture;
   picture.field = scene.output.picture_field;
   picture.box = picture_box(scene);
   picture.width = 900;
+  if (scene.output.picture_range) std::tie(picture.range_min, picture.range_max) = *scene.output.picture_range;
   std::vector<io::RgbImage> pictures;
   Json::Value picture_list(Json::arrayValue);
 
@@ -212,7 +167,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     Row row{solver.time(), solver.steps(), last_dt, last_limit,
             measure_flow(store, solver.neighbours(), scene.solver.eos.rho0, scene.solver.gravity_x,
                          scene.solver.gravity_y, scene.dp, tanks),
-            dam ? std::optional<DamBreakState>(measure_dam_break(store, *dam, scene.dp)) : std::nullopt};
+            solver.removed_at_outlets() + solver.removed_escaped(),
+            probe ? probe->measure(store, solver.time()) : std::vector<double>{}};
     rows.push_back(row);
     if (csv) csv->write_row(csv_values(row));
     if (vtk) vtk->write(store, solver.time());
@@ -315,10 +271,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   const double e0 = rows.front().flow.kinetic_energy + rows.front().flow.potential_energy;
   const double e1 = rows.back().flow.kinetic_energy + rows.back().flow.potential_energy;
   st["energy_change_over_initial_potential"] = e0 != 0.0 ? (e1 - e0) / std::abs(e0) : 0.0;
-  st["mass_change"] = rows.back().flow.mass - rows.front().flow.mass;
+  // Fluid mass now plus what left through outlets, against the start: zero to round-off.
+  st["mass_change"] = rows.back().flow.mass + solver.removed_mass() - rows.front().flow.mass;
+  s["removed_at_outlets"] = static_cast<Json::UInt64>(solver.removed_at_outlets());
+  s["removed_escaped"] = static_cast<Json::UInt64>(solver.removed_escaped());
 
-  if (dam && rows.size() > 1)
-    s["validation"] = dam_break_validation(scene, rows, options.write_files ? &options.out_dir : nullptr);
+  if (probe && rows.size() > 1) {
+    std::vector<double> times;
+    std::vector<std::vector<double>> values;
+    for (const Row& r : rows) {
+      times.push_back(r.t);
+      values.push_back(r.probe);
+    }
+    s["validation"] = probe->summarise(times, values, options.write_files ? &options.out_dir : nullptr);
+  }
   s["pictures"] = picture_list;
   if (options.write_files) io::write_json(options.out_dir / "summary.json", s);
   return result;

@@ -4,25 +4,43 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
-#include <vector>
 
 namespace sph {
 
 namespace {
 
-// Recursive-descent parser; each level of precedence is one function.
-class Parser {
- public:
-  Parser(std::string_view text, const std::map<std::string, double, std::less<>>& names) : text_(text), names_(names) {}
+constexpr std::string_view function_names[] = {"sqrt", "exp", "log", "sin", "cos", "tan", "abs", "min", "max"};
+constexpr unsigned function_arity[] = {1, 1, 1, 1, 1, 1, 1, 2, 2};
 
-  double parse() {
-    const double value = sum();
+double apply(unsigned function, const double* a) {
+  switch (function) {
+    case 0: return std::sqrt(a[0]);
+    case 1: return std::exp(a[0]);
+    case 2: return std::log(a[0]);
+    case 3: return std::sin(a[0]);
+    case 4: return std::cos(a[0]);
+    case 5: return std::tan(a[0]);
+    case 6: return std::abs(a[0]);
+    case 7: return std::min(a[0], a[1]);
+    default: return std::max(a[0], a[1]);
+  }
+}
+
+// Recursive descent, one function per precedence level, emitting postfix code.
+class Compiler {
+ public:
+  Compiler(std::string_view text, const ParameterTable& parameters, const std::vector<std::string>& variables,
+           std::vector<Expression::Op>& out)
+      : text_(text), parameters_(parameters), variables_(variables), out_(out) {}
+
+  void compile() {
+    sum();
     skip_space();
     if (pos_ != text_.size()) fail("unexpected '" + std::string(1, text_[pos_]) + "'");
-    return value;
   }
 
  private:
+  using Op = Expression::Op;
   [[noreturn]] void fail(const std::string& what) const {
     throw ExpressionError("in expression '" + std::string(text_) + "' at column " + std::to_string(pos_ + 1) +
                           ": " + what);
@@ -38,105 +56,164 @@ class Parser {
     }
     return false;
   }
-  double sum() {
-    double value = product();
+  void emit(Op::Kind kind) { out_.push_back(Op{kind}); }
+  void sum() {
+    product();
     for (;;) {
-      if (accept('+'))
-        value += product();
-      else if (accept('-'))
-        value -= product();
-      else
-        return value;
+      if (accept('+')) {
+        product();
+        emit(Op::add);
+      } else if (accept('-')) {
+        product();
+        emit(Op::subtract);
+      } else {
+        return;
+      }
     }
   }
-  double product() {
-    double value = unary();
+  void product() {
+    unary();
     for (;;) {
-      if (accept('*'))
-        value *= unary();
-      else if (accept('/'))
-        value /= unary();
-      else
-        return value;
+      if (accept('*')) {
+        unary();
+        emit(Op::multiply);
+      } else if (accept('/')) {
+        unary();
+        emit(Op::divide);
+      } else {
+        return;
+      }
     }
   }
-  double unary() {
-    if (accept('-')) return -unary();
-    if (accept('+')) return unary();
-    return power();
+  void unary() {
+    if (accept('-')) {
+      unary();
+      emit(Op::negate);
+    } else if (accept('+')) {
+      unary();
+    } else {
+      power();
+    }
   }
-  double power() {
-    const double base = primary();
-    if (accept('^')) return std::pow(base, unary());
-    return base;
+  void power() {
+    primary();
+    if (accept('^')) {
+      unary();
+      emit(Op::power);
+    }
   }
-  double primary() {
+  void primary() {
     skip_space();
     if (pos_ >= text_.size()) fail("expression ends too early");
     if (accept('(')) {
-      const double value = sum();
+      sum();
       if (!accept(')')) fail("missing ')'");
-      return value;
+      return;
     }
     const char c = text_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return name_or_call();
     fail("unexpected '" + std::string(1, c) + "'");
   }
-  double number() {
+  void number() {
     double value = 0.0;
     const char* first = text_.data() + pos_;
     const auto [end, error] = std::from_chars(first, text_.data() + text_.size(), value);
     if (error != std::errc()) fail("bad number");
     pos_ += static_cast<std::size_t>(end - first);
-    return value;
+    out_.push_back(Op{Op::constant, value});
   }
-  double name_or_call() {
+  void name_or_call() {
     const std::size_t start = pos_;
     while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) ++pos_;
     const std::string_view name = text_.substr(start, pos_ - start);
     if (accept('(')) {
-      std::vector<double> args{sum()};
-      while (accept(',')) args.push_back(sum());
+      unsigned f = 0;
+      while (f < std::size(function_names) && function_names[f] != name) ++f;
+      if (f == std::size(function_names)) {
+        pos_ = start;
+        fail("unknown function '" + std::string(name) + "'");
+      }
+      unsigned count = 1;
+      sum();
+      while (accept(',')) {
+        sum();
+        ++count;
+      }
       if (!accept(')')) fail("missing ')' after the arguments of " + std::string(name));
-      return call(name, args);
+      if (count != function_arity[f])
+        fail(std::string(name) + " takes " + std::to_string(function_arity[f]) + " argument(s)");
+      out_.push_back(Op{Op::call, 0.0, f, count});
+      return;
     }
-    if (name == "pi") return std::numbers::pi;
-    const auto it = names_.find(name);
-    if (it == names_.end()) {
+    for (unsigned k = 0; k < variables_.size(); ++k)
+      if (variables_[k] == name) {
+        out_.push_back(Op{Op::variable, 0.0, k});
+        return;
+      }
+    if (name == "pi") {
+      out_.push_back(Op{Op::constant, std::numbers::pi});
+      return;
+    }
+    const auto it = parameters_.find(name);
+    if (it == parameters_.end()) {
       pos_ = start;
-      fail("unknown name '" + std::string(name) + "' (not a parameter defined above it)");
+      std::string known;
+      for (const std::string& v : variables_) known += (known.empty() ? "" : ", ") + v;
+      fail("unknown name '" + std::string(name) + "' (not a parameter defined above" +
+           (known.empty() ? "" : ", nor one of " + known) + ")");
     }
-    return it->second;
-  }
-  double call(std::string_view f, const std::vector<double>& a) {
-    auto one = [&](double (*g)(double)) {
-      if (a.size() != 1) fail(std::string(f) + " takes one argument");
-      return g(a[0]);
-    };
-    if (f == "sqrt") return one([](double v) { return std::sqrt(v); });
-    if (f == "exp") return one([](double v) { return std::exp(v); });
-    if (f == "log") return one([](double v) { return std::log(v); });
-    if (f == "sin") return one([](double v) { return std::sin(v); });
-    if (f == "cos") return one([](double v) { return std::cos(v); });
-    if (f == "tan") return one([](double v) { return std::tan(v); });
-    if (f == "abs") return one([](double v) { return std::abs(v); });
-    if (f == "min" || f == "max") {
-      if (a.size() != 2) fail(std::string(f) + " takes two arguments");
-      return f == "min" ? std::min(a[0], a[1]) : std::max(a[0], a[1]);
-    }
-    fail("unknown function '" + std::string(f) + "'");
+    out_.push_back(Op{Op::constant, it->second});
   }
 
   std::string_view text_;
-  const std::map<std::string, double, std::less<>>& names_;
+  const ParameterTable& parameters_;
+  const std::vector<std::string>& variables_;
+  std::vector<Expression::Op>& out_;
   std::size_t pos_ = 0;
 };
 
 }  // namespace
 
-double evaluate_expression(std::string_view text, const std::map<std::string, double, std::less<>>& names) {
-  return Parser(text, names).parse();
+Expression::Expression(std::string_view text, const ParameterTable& parameters, std::vector<std::string> variables)
+    : text_(text), variable_count_(variables.size()) {
+  Compiler(text, parameters, variables, program_).compile();
+}
+
+bool Expression::is_constant() const {
+  for (const Op& op : program_)
+    if (op.kind == Op::variable) return false;
+  return true;
+}
+
+double Expression::operator()(std::span<const double> values) const {
+  if (values.size() != variable_count_)
+    throw ExpressionError("expression '" + text_ + "' evaluated with the wrong number of variables");
+  double stack[64];
+  std::size_t top = 0;
+  for (const Op& op : program_) {
+    if (top + 1 >= std::size(stack)) throw ExpressionError("expression '" + text_ + "' is nested too deeply");
+    switch (op.kind) {
+      case Op::constant: stack[top++] = op.value; break;
+      case Op::variable: stack[top++] = values[op.index]; break;
+      case Op::negate: stack[top - 1] = -stack[top - 1]; break;
+      case Op::add: --top; stack[top - 1] += stack[top]; break;
+      case Op::subtract: --top; stack[top - 1] -= stack[top]; break;
+      case Op::multiply: --top; stack[top - 1] *= stack[top]; break;
+      case Op::divide: --top; stack[top - 1] /= stack[top]; break;
+      case Op::power: --top; stack[top - 1] = std::pow(stack[top - 1], stack[top]); break;
+      case Op::call:
+        top -= op.arguments;
+        stack[top] = apply(op.index, stack + top);
+        ++top;
+        break;
+    }
+  }
+  return stack[0];
+}
+
+double evaluate_expression(std::string_view text, const ParameterTable& parameters) {
+  return Expression(text, parameters)();
 }
 
 }  // namespace sph

@@ -1,7 +1,7 @@
 #pragma once
 // A scene: everything a run needs, read from a YAML scene file (or a built-in one) and checked
-// before the run starts. scene_schema.md in docs/ describes the file; parse_scene() is the one
-// path from text to Scene, and build_particles() the one path from Scene to particles.
+// before the run starts. docs/scenes.md describes the file; parse_scene() is the one path from
+// text to Scene, and build_scene() the one path from Scene to particles.
 
 #include <optional>
 #include <stdexcept>
@@ -9,8 +9,10 @@
 #include <variant>
 #include <vector>
 
-#include "sph/particles/particle_store.hpp"
 #include "sph/geometry/lattice.hpp"
+#include "sph/geometry/shapes.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/scene/expression.hpp"
 #include "sph/solver/solver.hpp"
 
 namespace sph {
@@ -21,49 +23,80 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class InitialPressure { hydrostatic, zero };
+enum class InitialPressure { hydrostatic, zero, field };
 
 struct FluidRegion {
-  std::string name;  // for messages: "fluid[0]"
-  Rectangle shape;
+  std::string name;  // for messages: "fluid.0"
+  Shape shape;
+  Lattice lattice = Lattice::square;
+  Expression vx{"0", {}, {"x", "y"}}, vy{"0", {}, {"x", "y"}};  // initial velocity, of x and y
   InitialPressure pressure = InitialPressure::hydrostatic;
-  double vx = 0.0, vy = 0.0;
+  std::optional<Expression> pressure_field;  // of x and y, when pressure is a field
+  double surface_y = 0.0;                    // hydrostatic: height of the free surface
 };
 
-struct TankWall {
-  std::string name;
+struct TankWalls {
   Rectangle interior;
-  int layers = 3;
   bool closed_top = false;
+};
+struct SegmentWall {
+  Point a, b;  // the wall lies on the right of a -> b (fluid on the left)
+};
+struct Plate {
+  Rectangle solid;
+};
+
+struct Wall {
+  std::string name;
+  std::variant<TankWalls, SegmentWall, Plate> shape;
+  int layers = 3;
+  // Prescribed velocity of the whole wall, of t (a moving wall or piston); none: fixed.
+  std::optional<std::pair<Expression, Expression>> velocity;
+};
+
+// A region where fluid particles leave the domain (a drain): they are removed and counted.
+struct Outlet {
+  std::string name;
+  Rectangle region;
 };
 
 struct OutputOptions {
-  double interval = 0.01;           // diagnostics row and VTK frame every `interval` seconds
+  double interval = 0.01;             // diagnostics row and VTK frame every `interval` seconds
   bool vtk = true;
   std::vector<double> picture_times;  // PNG pictures of the particles at these times
   std::string picture_field = "pressure";
+  std::optional<std::pair<double, double>> picture_range;  // colour range; none: automatic
 };
 
-// The dam-break measurements and their comparison with Martin & Moyce (1952).
-struct DamBreakAnalysis {
-  double L;            // column width [m]
-  double column_height;
-  double wall_x;       // the wall behind the column
-  double floor_y;
+// What a scene is compared with, automatically (diagnostics.csv and summary.json).
+struct DamBreakAnalysis {  // Martin & Moyce (1952): front and column height
+  double L, column_height, wall_x, floor_y;
 };
+struct TaylorGreenAnalysis {  // decay of the Taylor-Green vortex in a periodic box
+  double U, L;
+};
+struct HydrostaticAnalysis {  // water at rest: p = rho0 g (surface - y)
+  double surface_y;
+};
+struct PoiseuilleAnalysis {  // start-up of plane Poiseuille flow between walls at y0 and y1
+  double y0, y1;
+};
+using Analysis = std::variant<std::monostate, DamBreakAnalysis, TaylorGreenAnalysis, HydrostaticAnalysis,
+                              PoiseuilleAnalysis>;
 
 struct Scene {
   std::string name;
   std::string description;
-  std::string source;  // file path or "built-in"
-  double dp = 0.0;        // particle spacing [m]
-  double h_over_dp = 0.0; // smoothing length in units of dp, in the kernel's own convention
+  std::string source;      // file path or built-in name
+  double dp = 0.0;         // particle spacing [m]
+  double h_over_dp = 0.0;  // smoothing length in units of dp, in the kernel's own convention
   SolverOptions solver;
   std::vector<FluidRegion> fluids;
-  std::vector<TankWall> walls;
+  std::vector<Wall> walls;
+  std::vector<Outlet> outlets;
   double end_time = 1.0;
   OutputOptions output;
-  std::optional<DamBreakAnalysis> dam_break;
+  Analysis analysis;
 };
 
 // Parses and checks a scene. `source_name` is used in messages ("dam_break.yaml"). Each override
@@ -72,8 +105,12 @@ struct Scene {
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
                   const std::vector<std::string>& overrides = {});
 
-// The particles of a scene: fluid regions filled on the dp lattice with their initial state,
-// wall particles around them.
-ParticleStore build_particles(const Scene& scene);
+// The particles of a scene: fluid regions filled on their lattice with their initial state, wall
+// particles around them. Wall motions are attached to the solver options by the ids they get.
+struct BuiltScene {
+  ParticleStore particles;
+  SolverOptions solver;
+};
+BuiltScene build_scene(const Scene& scene);
 
 }  // namespace sph

@@ -1,4 +1,4 @@
-// build_particles: Scene -> ParticleStore.
+// build_scene: Scene -> particles (and the solver options that refer to them).
 #include <algorithm>
 #include <cmath>
 
@@ -14,42 +14,62 @@ double distance_to(const Rectangle& r, Point p) {
   return std::hypot(dx, dy);
 }
 
+std::vector<Point> wall_points(const Wall& w, double dp) {
+  if (const auto* tank = std::get_if<TankWalls>(&w.shape)) return tank_walls(tank->interior, dp, w.layers, tank->closed_top);
+  if (const auto* seg = std::get_if<SegmentWall>(&w.shape)) return segment_wall(seg->a, seg->b, dp, w.layers);
+  return rectangle_solid(std::get<Plate>(w.shape).solid, dp);
+}
+
 }  // namespace
 
-ParticleStore build_particles(const Scene& scene) {
+BuiltScene build_scene(const Scene& scene) {
+  BuiltScene built{ParticleStore{}, scene.solver};
   const SolverOptions& o = scene.solver;
   const double dp = scene.dp, h = scene.h_over_dp * dp;
-  const double mass = o.eos.rho0 * dp * dp;
   const double g = std::hypot(o.gravity_x, o.gravity_y);
   std::vector<Particle> particles;
 
-  // Hydrostatic pressure below a region's free surface (its top), p = rho0 |g| (y1 - y).
-  auto at_rest = [&](Point p, double surface_y, ParticleKind kind, double vx, double vy) {
-    const double pressure = surface_y > p.y ? o.eos.rho0 * g * (surface_y - p.y) : 0.0;
-    return Particle{p.x, p.y, vx, vy, o.eos.density(pressure), pressure, mass, h, kind, 0};
+  // Hydrostatic pressure below a free surface, p = rho0 |g| (surface - y).
+  auto hydrostatic = [&](Point p, double surface_y) {
+    return surface_y > p.y ? o.eos.rho0 * g * (surface_y - p.y) : 0.0;
   };
 
   for (const FluidRegion& f : scene.fluids) {
-    const double surface = f.pressure == InitialPressure::hydrostatic ? f.shape.y1 : -std::numeric_limits<double>::infinity();
-    for (const Point& p : fill_rectangle(f.shape, dp)) particles.push_back(at_rest(p, surface, ParticleKind::fluid, f.vx, f.vy));
-  }
-
-  // A wall particle within the kernel's reach of a hydrostatic region starts with that region's
-  // pressure at its depth, so walls and fluid start in equilibrium; other wall particles at rho0.
-  const double reach = kernel_support(o.kernel) * h;
-  for (const TankWall& w : scene.walls) {
-    for (const Point& p : tank_walls(w.interior, dp, w.layers, w.closed_top)) {
-      double surface = -std::numeric_limits<double>::infinity();
-      for (const FluidRegion& f : scene.fluids)
-        if (f.pressure == InitialPressure::hydrostatic && distance_to(f.shape, p) < reach)
-          surface = std::max(surface, f.shape.y1);
-      particles.push_back(at_rest(p, surface, ParticleKind::wall, 0.0, 0.0));
+    // A particle carries the fluid of its lattice cell at the reference density.
+    const double mass = o.eos.rho0 * lattice_cell_area(dp, f.lattice);
+    for (const Point& p : fill_shape(f.shape, dp, f.lattice)) {
+      double pressure = 0.0;
+      if (f.pressure == InitialPressure::hydrostatic) pressure = hydrostatic(p, f.surface_y);
+      if (f.pressure == InitialPressure::field) pressure = (*f.pressure_field)({p.x, p.y});
+      particles.push_back(Particle{p.x, p.y, f.vx({p.x, p.y}), f.vy({p.x, p.y}), o.eos.density(pressure), pressure, mass,
+                                   h, ParticleKind::fluid, 0});
     }
   }
 
-  ParticleStore store;
-  store.add(particles);
-  return store;
+  // A wall particle within the kernel's reach of a hydrostatic region starts at that region's
+  // pressure for its depth, so walls and fluid start in equilibrium; other wall particles at rho0.
+  const double reach = kernel_support(o.kernel) * h;
+  const double wall_mass = o.eos.rho0 * dp * dp;
+  for (const Wall& w : scene.walls) {
+    const std::uint64_t first_id = particles.size();
+    for (const Point& p : wall_points(w, dp)) {
+      double pressure = 0.0;
+      for (const FluidRegion& f : scene.fluids)
+        if (f.pressure == InitialPressure::hydrostatic && distance_to(bounding_box(f.shape), p) < reach)
+          pressure = std::max(pressure, hydrostatic(p, f.surface_y));
+      const double vx = w.velocity ? w.velocity->first({0.0}) : 0.0, vy = w.velocity ? w.velocity->second({0.0}) : 0.0;
+      particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.density(pressure), pressure, wall_mass, h, ParticleKind::wall, 0});
+    }
+    if (w.velocity) {
+      const auto law = *w.velocity;
+      built.solver.wall_motions.push_back(
+          {first_id, particles.size(), [law](double t) { return std::array<double, 2>{law.first({t}), law.second({t})}; }});
+    }
+  }
+  for (const Outlet& outlet : scene.outlets) built.solver.outlets.push_back(outlet.region);
+
+  built.particles.add(particles);  // ids follow the order above, from 0
+  return built;
 }
 
 }  // namespace sph

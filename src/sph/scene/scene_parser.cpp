@@ -91,10 +91,132 @@ void require(bool ok, const SceneSection& s, const std::string& key, const std::
   if (!ok) s.fail(key, what);
 }
 
-bool contains(const Rectangle& outer, const Rectangle& inner) {
-  const double eps = 1e-12 * std::max(outer.width(), outer.height());
-  return inner.x0 >= outer.x0 - eps && inner.x1 <= outer.x1 + eps && inner.y0 >= outer.y0 - eps &&
-         inner.y1 <= outer.y1 + eps;
+// Exactly one of rectangle / circle / ellipse / polygon.
+Shape read_shape(const SceneSection& s) {
+  std::vector<Shape> shapes;
+  std::string key;
+  if (s.has("rectangle")) shapes.push_back(read_rectangle(s, key = "rectangle"));
+  if (s.has("circle")) {
+    const SceneSection c = s.section(key = "circle");
+    const std::vector<double> centre = c.numbers("centre", 2);
+    shapes.push_back(Circle{{centre[0], centre[1]}, c.number("radius")});
+    c.finish();
+  }
+  if (s.has("ellipse")) {
+    const SceneSection e = s.section(key = "ellipse");
+    const std::vector<double> centre = e.numbers("centre", 2), axes = e.numbers("axes", 2);
+    shapes.push_back(Ellipse{{centre[0], centre[1]}, axes[0], axes[1], e.number("angle", 0.0)});
+    e.finish();
+  }
+  if (s.has("polygon")) shapes.push_back(Polygon{s.points(key = "polygon")});
+  if (shapes.size() != 1) {
+    s.fail(shapes.empty() ? "rectangle" : key, "a region needs exactly one of rectangle, circle, ellipse or polygon");
+  }
+  const std::string problem = shape_problem(shapes.front());
+  if (!problem.empty()) s.fail(key, problem);
+  return shapes.front();
+}
+
+bool inside_box(const Rectangle& box, const Rectangle& r) {
+  const double eps = 1e-9 * std::max(box.width(), box.height());
+  return r.x0 >= box.x0 - eps && r.x1 <= box.x1 + eps && r.y0 >= box.y0 - eps && r.y1 <= box.y1 + eps;
+}
+
+// The solid a wall occupies, for "fluid inside a wall" checks; tanks are checked by their interior.
+std::optional<Shape> wall_solid(const Wall& w, double dp) {
+  if (const auto* seg = std::get_if<SegmentWall>(&w.shape)) return segment_wall_region(seg->a, seg->b, dp, w.layers);
+  if (const auto* plate = std::get_if<Plate>(&w.shape)) return plate->solid;
+  return std::nullopt;
+}
+
+// The outer box of the wall particles, for the domain and the periodic checks.
+Rectangle wall_extent(const Wall& w, double dp) {
+  if (const auto* tank = std::get_if<TankWalls>(&w.shape)) {
+    const double t = w.layers * dp;
+    const Rectangle& r = tank->interior;
+    return {r.x0 - t, r.y0 - t, r.x1 + t, tank->closed_top ? r.y1 + t : r.y1};
+  }
+  return bounding_box(*wall_solid(w, dp));
+}
+
+FluidRegion read_fluid(const SceneSection& f) {
+  FluidRegion region;
+  region.name = f.has("name") ? f.word("name", "") : f.path();
+  region.shape = read_shape(f);
+  region.lattice = f.choice("lattice", {"square", "hexagonal"}, "square") == "square" ? Lattice::square : Lattice::hexagonal;
+  std::tie(region.vx, region.vy) = f.expression_pair("velocity", {"x", "y"}, "0");
+  // pressure: hydrostatic (below a free surface at `surface`, default the region's top), zero, or
+  // any expression of x and y.
+  const std::string pressure = f.word("pressure", "hydrostatic");
+  if (pressure == "hydrostatic") {
+    region.pressure = InitialPressure::hydrostatic;
+    region.surface_y = f.number("surface", bounding_box(region.shape).y1);
+  } else if (pressure == "zero") {
+    region.pressure = InitialPressure::zero;
+  } else {
+    region.pressure = InitialPressure::field;
+    region.pressure_field = f.expression("pressure", {"x", "y"}, "0");
+  }
+  f.finish();
+  return region;
+}
+
+Wall read_wall(const SceneSection& w, double dp) {
+  Wall wall;
+  wall.name = w.has("name") ? w.word("name", "") : w.path();
+  const int kinds = w.has("tank") + w.has("segment") + w.has("plate");
+  if (kinds != 1) w.fail(w.has("tank") ? "tank" : "segment", "a wall needs exactly one of tank, segment or plate");
+  if (w.has("tank")) {
+    TankWalls tank{read_rectangle(w, "tank"), w.choice("top", {"open", "closed"}, "open") == "closed"};
+    wall.shape = tank;
+  } else if (w.has("segment")) {
+    const std::vector<Point> ends = w.points("segment");
+    if (ends.size() != 2) w.fail("segment", "expected two points [[x0, y0], [x1, y1]]");
+    if (std::hypot(ends[1].x - ends[0].x, ends[1].y - ends[0].y) < dp)
+      w.fail("segment", "the segment is shorter than the particle spacing dp");
+    wall.shape = SegmentWall{ends[0], ends[1]};
+  } else {
+    const Rectangle plate = read_rectangle(w, "plate");
+    require(plate.width() >= dp && plate.height() >= dp, w, "plate", "a plate must be at least dp thick");
+    wall.shape = Plate{plate};
+  }
+  wall.layers = w.integer("layers", 3);
+  require(wall.layers >= 1, w, "layers", "a wall needs at least one layer of particles");
+  if (w.has("velocity")) wall.velocity = w.expression_pair("velocity", {"t"}, "0");
+  w.finish();
+  return wall;
+}
+
+// analysis: a name, or a mapping {type: name, ...parameters}.
+Analysis read_analysis(const SceneSection& top, const Scene& scene) {
+  const bool detailed = top.has_mapping("analysis");
+  std::optional<SceneSection> details;
+  if (detailed) details.emplace(top.section("analysis"));
+  const SceneSection& a = detailed ? *details : top;
+  const std::string key = detailed ? "type" : "analysis";
+  const std::string type = a.choice(key, {"none", "dam_break", "taylor_green", "hydrostatic", "poiseuille"}, "none");
+  const FluidRegion& first = scene.fluids.front();
+  const Rectangle column = bounding_box(first.shape);
+  const Domain& d = scene.solver.domain;
+  Analysis analysis;
+  if (type == "dam_break") {
+    if (!std::holds_alternative<Rectangle>(first.shape) || scene.walls.empty() ||
+        !std::holds_alternative<TankWalls>(scene.walls.front().shape))
+      a.fail(key, "the dam-break analysis needs a rectangular column as fluid.0 and a tank as walls.0");
+    analysis = DamBreakAnalysis{column.width(), column.height(), column.x0, column.y0};
+  } else if (type == "taylor_green") {
+    if (!d.periodic_x || !d.periodic_y || std::abs((d.x_max - d.x_min) - (d.y_max - d.y_min)) > 1e-12)
+      a.fail(key, "the Taylor-Green analysis needs a square domain periodic in x and y");
+    analysis = TaylorGreenAnalysis{a.number("U", 1.0), d.x_max - d.x_min};
+  } else if (type == "hydrostatic") {
+    if (first.pressure != InitialPressure::hydrostatic) a.fail(key, "the hydrostatic analysis needs a hydrostatic fluid.0");
+    analysis = HydrostaticAnalysis{first.surface_y};
+  } else if (type == "poiseuille") {
+    if (!d.periodic_x) a.fail(key, "the Poiseuille analysis needs a domain periodic in x");
+    analysis = PoiseuilleAnalysis{a.number("y0", column.y0), a.number("y1", column.y1)};
+  }
+  if (detailed) a.finish();
+  return analysis;
 }
 
 }  // namespace
@@ -168,58 +290,92 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   }
   scene.output.picture_field = top.word("picture_field", "pressure");
 
-  for (const SceneSection& f : top.sections("fluid")) {
-    FluidRegion region;
-    region.name = f.path();
-    region.shape = read_rectangle(f, "rectangle");
-    require(region.shape.width() >= scene.dp && region.shape.height() >= scene.dp, f, "rectangle",
-            "region is smaller than one particle spacing dp: it would hold no particles");
-    region.pressure = f.choice("pressure", {"hydrostatic", "zero"}, "hydrostatic") == "hydrostatic"
-                          ? InitialPressure::hydrostatic
-                          : InitialPressure::zero;
-    const std::vector<double> v = f.has("velocity") ? f.numbers("velocity", 2) : std::vector<double>{0.0, 0.0};
-    region.vx = v[0];
-    region.vy = v[1];
-    f.finish();
-    scene.fluids.push_back(region);
+  const std::string range_key = "picture_range";
+  if (top.has(range_key)) {
+    const std::vector<double> r = top.numbers(range_key, 2);
+    require(r[1] > r[0], top, range_key, "expected [min, max] with max > min");
+    scene.output.picture_range = std::pair{r[0], r[1]};
   }
+
+  for (const SceneSection& f : top.sections("fluid")) scene.fluids.push_back(read_fluid(f));
   if (scene.fluids.empty()) top.fail("fluid", "a scene needs at least one fluid region");
-
-  for (const SceneSection& w : top.sections("walls")) {
-    TankWall wall;
-    wall.name = w.path();
-    wall.interior = read_rectangle(w, "tank");
-    wall.layers = w.integer("layers", 3);
-    require(wall.layers >= 1, w, "layers", "a wall needs at least one layer of particles");
-    wall.closed_top = w.choice("top", {"open", "closed"}, "open") == "closed";
-    w.finish();
-    for (const FluidRegion& f : scene.fluids)
-      if (!contains(wall.interior, f.shape))
-        w.fail("tank", f.name + " does not fit inside this tank's interior (the column is larger than the tank)");
-    scene.walls.push_back(wall);
+  for (const SceneSection& w : top.sections("walls")) scene.walls.push_back(read_wall(w, scene.dp));
+  for (const SceneSection& r : top.sections("outlets")) {
+    scene.outlets.push_back({r.has("name") ? r.word("name", "") : r.path(), read_rectangle(r, "rectangle")});
+    r.finish();
   }
 
-  // Domain: the walls' outer box (upwards unbounded above an open top), or given explicitly.
-  if (top.has("domain")) {
-    const Rectangle d = read_rectangle(top, "domain");
-    o.domain = {d.x0, d.x1, d.y0, d.y1};
-  } else if (!scene.walls.empty()) {
-    Domain d{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const TankWall& w : scene.walls) {
-      const double t = w.layers * scene.dp;
-      d.x_min = std::min(d.x_min, w.interior.x0 - t);
-      d.x_max = std::max(d.x_max, w.interior.x1 + t);
-      d.y_min = std::min(d.y_min, w.interior.y0 - t);
-      d.y_max = std::max(d.y_max, w.closed_top ? w.interior.y1 + t : std::numeric_limits<double>::infinity());
+  // Regions: each must hold particles, none may overlap another, sit inside a wall, or leave a tank.
+  const auto fluid_items = top.sections("fluid");
+  for (std::size_t k = 0; k < scene.fluids.size(); ++k) {
+    const FluidRegion& f = scene.fluids[k];
+    const SceneSection& section = fluid_items[k];
+    if (fill_shape(f.shape, scene.dp, f.lattice).empty())
+      section.fail(std::string(shape_name(f.shape)), f.name + " is empty: it holds no particle at spacing dp");
+    for (std::size_t j = 0; j < k; ++j)
+      if (shapes_overlap(f.shape, scene.fluids[j].shape, scene.dp))
+        section.fail(std::string(shape_name(f.shape)), f.name + " overlaps " + scene.fluids[j].name);
+    for (const Wall& w : scene.walls) {
+      if (const auto solid = wall_solid(w, scene.dp); solid && shapes_overlap(f.shape, *solid, scene.dp))
+        section.fail(std::string(shape_name(f.shape)), f.name + " lies (partly) inside the wall " + w.name);
+      if (const auto* tank = std::get_if<TankWalls>(&w.shape); tank && !inside_box(tank->interior, bounding_box(f.shape)))
+        section.fail(std::string(shape_name(f.shape)), f.name + " does not fit inside the tank " + w.name +
+                                                           " (the region is larger than the tank)");
     }
-    o.domain = d;
   }
 
-  if (top.choice("analysis", {"none", "dam_break"}, "none") == "dam_break") {
-    const Rectangle& column = scene.fluids.front().shape;
-    scene.dam_break = DamBreakAnalysis{column.width(), column.height(), column.x0, column.y0};
+  // Domain: given, or the walls' outer box (unbounded above an open tank).
+  Domain& d = o.domain;
+  const SceneSection domain = top.section("domain");
+  if (domain.has("box")) {
+    const Rectangle box = read_rectangle(domain, "box");
+    d = {box.x0, box.x1, box.y0, box.y1};
+  } else if (!scene.walls.empty()) {
+    d = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const Wall& w : scene.walls) {
+      const Rectangle e = wall_extent(w, scene.dp);
+      d.x_min = std::min(d.x_min, e.x0);
+      d.x_max = std::max(d.x_max, e.x1);
+      d.y_min = std::min(d.y_min, e.y0);
+      const auto* tank = std::get_if<TankWalls>(&w.shape);
+      d.y_max = std::max(d.y_max, tank && !tank->closed_top ? std::numeric_limits<double>::infinity() : e.y1);
+    }
   }
+  const std::string periodic = domain.choice("periodic", {"none", "x", "y", "xy"}, "none");
+  d.periodic_x = periodic == "x" || periodic == "xy";
+  d.periodic_y = periodic == "y" || periodic == "xy";
+  o.escaped = domain.choice("escaped", {"stop", "remove"}, "stop") == "stop" ? EscapePolicy::stop : EscapePolicy::remove;
+  const double reach = kernel_support(o.kernel) * scene.h_over_dp * scene.dp;
+  auto check_periodic = [&](bool on, double lo, double hi, const char* axis) {
+    if (!on) return;
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      domain.fail("periodic", std::string("a periodic ") + axis + " axis needs finite limits: give domain.box");
+    const double length = hi - lo, cells = length / scene.dp;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      domain.fail("periodic", std::string("the periodic length in ") + axis + " (" + std::to_string(length) +
+                                  ") is not a whole number of particle spacings dp");
+    if (length < 3.0 * reach)
+      domain.fail("periodic", std::string("the periodic length in ") + axis + " must be at least 3 kernel radii (" +
+                                  std::to_string(3.0 * reach) + ")");
+    for (const Wall& w : scene.walls) {
+      const Rectangle e = wall_extent(w, scene.dp);
+      const bool across = axis[0] == 'x' ? (e.x0 < lo - 1e-12 || e.x1 > hi + 1e-12) : (e.y0 < lo - 1e-12 || e.y1 > hi + 1e-12);
+      if (across || std::holds_alternative<TankWalls>(w.shape))
+        domain.fail("periodic", std::string("the wall ") + w.name + " lies across the periodic " + axis +
+                                    " axis (its particles reach past the periodic boundary)");
+    }
+  };
+  check_periodic(d.periodic_x, d.x_min, d.x_max, "x");
+  check_periodic(d.periodic_y, d.y_min, d.y_max, "y");
+  for (const FluidRegion& f : scene.fluids) {
+    const Rectangle b = bounding_box(f.shape);
+    if (!d.contains(b.x0, b.y0) || !d.contains(b.x1, b.y1))
+      top.fail("domain", f.name + " reaches outside the domain");
+  }
+  domain.finish();
+
+  scene.analysis = read_analysis(top, scene);
   top.finish();
   return scene;
 }

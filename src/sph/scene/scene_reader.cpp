@@ -122,6 +122,46 @@ std::vector<double> SceneSection::numbers(const std::string& key, std::size_t co
   return values;
 }
 
+Expression SceneSection::expression(const std::string& key, const std::vector<std::string>& variables,
+                                    const std::string& fallback) const {
+  const YAML::Node node = child(key);
+  if (node.IsDefined() && !node.IsNull() && !node.IsScalar()) fail(key, "expected an expression, got " + describe(node));
+  try {
+    return Expression(node.IsDefined() && !node.IsNull() ? node.Scalar() : fallback, source_->parameters, variables);
+  } catch (const ExpressionError& e) {
+    fail(key, e.what());
+  }
+}
+
+std::pair<Expression, Expression> SceneSection::expression_pair(const std::string& key,
+                                                                const std::vector<std::string>& variables,
+                                                                const std::string& fallback) const {
+  const YAML::Node node = child(key);
+  if (!node.IsDefined() || node.IsNull()) {
+    Expression e(fallback, source_->parameters, variables);
+    return {e, e};
+  }
+  if (!node.IsSequence() || node.size() != 2 || !node[0].IsScalar() || !node[1].IsScalar())
+    fail(key, "expected two expressions [a, b], got " + describe(node));
+  try {
+    return {Expression(node[0].Scalar(), source_->parameters, variables),
+            Expression(node[1].Scalar(), source_->parameters, variables)};
+  } catch (const ExpressionError& e) {
+    fail(key, e.what());
+  }
+}
+
+std::vector<Point> SceneSection::points(const std::string& key) const {
+  const YAML::Node node = child(key);
+  if (!node.IsSequence()) fail(key, "expected a list of points [[x, y], ...], got " + describe(node));
+  std::vector<Point> result;
+  for (const YAML::Node& item : node) {
+    if (!item.IsSequence() || item.size() != 2) fail(key, "expected a point [x, y], got " + describe(item));
+    result.push_back({scalar_number(item[0], key), scalar_number(item[1], key)});
+  }
+  return result;
+}
+
 SceneSection SceneSection::section(const std::string& key) const {
   const YAML::Node node = child(key);
   return SceneSection(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map), key_path(key),

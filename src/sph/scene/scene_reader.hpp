@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "sph/scene/expression.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace sph {
 
 struct SceneSource {
   std::string name;                                      // file name, for messages
-  std::map<std::string, double, std::less<>> parameters;  // the names expressions may use
+  ParameterTable parameters;  // the names expressions may use
   std::set<std::string> overridden;                       // dotted keys set by --set
 };
 
@@ -28,6 +29,7 @@ class SceneSection {
   SceneSection(YAML::Node node, std::string path, std::shared_ptr<const SceneSource> source);
 
   bool has(const std::string& key) const;
+  bool has_mapping(const std::string& key) const { return has(key) && node_[key].IsMap(); }
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
   int integer(const std::string& key, int fallback) const;
@@ -36,6 +38,14 @@ class SceneSection {
   std::string choice(const std::string& key, std::initializer_list<const char*> choices, const char* fallback) const;
   std::vector<double> numbers(const std::string& key, std::size_t count) const;  // exactly `count`
   std::vector<double> number_list(const std::string& key) const;                 // any length
+  // An expression of the given variables (and the parameters); `fallback` when the key is absent.
+  Expression expression(const std::string& key, const std::vector<std::string>& variables,
+                        const std::string& fallback) const;
+  // A pair [a, b] of expressions of the given variables, e.g. a velocity field.
+  std::pair<Expression, Expression> expression_pair(const std::string& key, const std::vector<std::string>& variables,
+                                                    const std::string& fallback) const;
+  // A list of points [[x, y], ...] (polygon vertices, segment ends).
+  std::vector<Point> points(const std::string& key) const;
   SceneSection section(const std::string& key) const;
   std::vector<SceneSection> sections(const std::string& key) const;  // a list of mappings
 

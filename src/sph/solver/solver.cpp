@@ -5,6 +5,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
 #include "sph/physics/momentum.hpp"
 #include "sph/physics/pressure.hpp"
@@ -107,7 +108,10 @@ StepReport Solver::step(double max_dt) {
     throw SimulationError(os.str());
   }
 
+  const double t_eval = time_ + integrator_->evaluation_point() * report.dt;
   integrator_->predict(store_, report.dt);
+  move_walls(time_, t_eval);
+  wrap_periodic();
   if (options_.sort_interval > 0 && steps_ % static_cast<std::size_t>(options_.sort_interval) == 0) {
     const double h_max = *std::max_element(store_.h.begin(), store_.h.end());
     sort_by_cell(store_, support_ * h_max, sort_grid_);
@@ -115,10 +119,67 @@ StepReport Solver::step(double max_dt) {
   build_neighbours();
   for (auto& pass : passes_) pass->run(store_, neighbours_);
   integrator_->correct(store_, report.dt);
+  move_walls(t_eval, time_ + report.dt);
+  wrap_periodic();
   time_ += report.dt;
   ++steps_;
+  if (remove_leaving_fluid()) build_neighbours();  // keep neighbours() matching the store
   check_state();
   return report;
+}
+
+void Solver::move_walls(double t0, double t1) {
+  ParticleStore& s = store_;
+  for (const WallMotion& motion : options_.wall_motions) {
+    const auto [ux, uy] = motion.velocity(0.5 * (t0 + t1));
+    const auto [vx, vy] = motion.velocity(t1);
+    const double dt = t1 - t0;
+    parallel_for_particles(s.size(), [&](std::size_t i) {
+      if (s.id[i] < motion.first_id || s.id[i] >= motion.end_id) return;
+      s.x[i] += dt * ux;
+      s.y[i] += dt * uy;
+      s.vx[i] = vx;
+      s.vy[i] = vy;
+    });
+  }
+}
+
+void Solver::wrap_periodic() {
+  const Domain& d = options_.domain;
+  if (!d.periodic_x && !d.periodic_y) return;
+  ParticleStore& s = store_;
+  const double lx = d.x_max - d.x_min, ly = d.y_max - d.y_min;
+  parallel_for_particles(s.size(), [&](std::size_t i) {
+    if (d.periodic_x) s.x[i] -= lx * std::floor((s.x[i] - d.x_min) / lx);
+    if (d.periodic_y) s.y[i] -= ly * std::floor((s.y[i] - d.y_min) / ly);
+  });
+}
+
+bool Solver::remove_leaving_fluid() {
+  const bool remove_escaped = options_.escaped == EscapePolicy::remove;
+  if (options_.outlets.empty() && !remove_escaped) return false;
+  ParticleStore& s = store_;
+  const std::size_t n = s.size();
+  remove_flag_.assign(n, 0);
+  std::size_t at_outlets = 0, escaped = 0;
+  double mass = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] != ParticleKind::fluid) continue;
+    const bool in_outlet = std::any_of(options_.outlets.begin(), options_.outlets.end(), [&](const Rectangle& r) {
+      return s.x[i] > r.x0 && s.x[i] < r.x1 && s.y[i] > r.y0 && s.y[i] < r.y1;
+    });
+    const bool outside = remove_escaped && !options_.domain.contains(s.x[i], s.y[i]);
+    if (!in_outlet && !outside) continue;
+    remove_flag_[i] = 1;
+    mass += s.m[i];
+    ++(in_outlet ? at_outlets : escaped);
+  }
+  if (at_outlets + escaped == 0) return false;
+  s.remove_if_flagged(remove_flag_);
+  removed_at_outlets_ += at_outlets;
+  removed_escaped_ += escaped;
+  removed_mass_ += mass;
+  return true;
 }
 
 void Solver::check_state() const {

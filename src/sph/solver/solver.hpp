@@ -5,12 +5,16 @@
 // around an integrator (predict -> evaluate -> correct). What a scene does not enable is not in
 // the pipeline; pass_names() says what is.
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sph/geometry/shapes.hpp"
 #include "sph/kernels/kernels.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
 #include "sph/particles/cell_grid.hpp"
@@ -27,11 +31,25 @@ enum class DensityForm { continuity, summation };
 DensityForm parse_density_form(std::string_view name);
 std::string_view to_string(DensityForm form);
 
-// A fluid particle outside this box stops the run: it has passed through a wall or escaped.
+// The box the particles live in. A periodic axis wraps (its limits must be finite); on the other
+// axes a fluid particle outside the box has escaped, through a wall or out of an open tank.
 struct Domain {
   double x_min = -std::numeric_limits<double>::infinity(), x_max = std::numeric_limits<double>::infinity();
   double y_min = -std::numeric_limits<double>::infinity(), y_max = std::numeric_limits<double>::infinity();
+  bool periodic_x = false, periodic_y = false;
   bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+};
+
+// What happens to a fluid particle that escapes the domain.
+enum class EscapePolicy {
+  stop,    // the run stops with a diagnosis (the default: losing fluid is usually a bug)
+  remove,  // the particle is removed and counted
+};
+
+// A wall that moves with a prescribed velocity: the particles with ids in [first_id, end_id).
+struct WallMotion {
+  std::uint64_t first_id, end_id;
+  std::function<std::array<double, 2>(double t)> velocity;
 };
 
 struct SolverOptions {
@@ -46,6 +64,9 @@ struct SolverOptions {
   TimeStepOptions time_step;
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
   Domain domain;
+  EscapePolicy escaped = EscapePolicy::stop;
+  std::vector<Rectangle> outlets;  // fluid particles entering one are removed (a drain)
+  std::vector<WallMotion> wall_motions;
 };
 
 // Thrown when the state becomes unphysical; what() is the diagnosis.
@@ -75,6 +96,10 @@ class Solver {
 
   double time() const { return time_; }
   std::size_t steps() const { return steps_; }
+  // Fluid particles removed so far: through an outlet, or escaped under EscapePolicy::remove.
+  std::size_t removed_at_outlets() const { return removed_at_outlets_; }
+  std::size_t removed_escaped() const { return removed_escaped_; }
+  double removed_mass() const { return removed_mass_; }
   const SolverOptions& options() const { return options_; }
   const NeighbourList& neighbours() const { return neighbours_; }
   std::vector<std::string> pass_names() const;
@@ -84,6 +109,13 @@ class Solver {
  private:
   void build_neighbours();
   void check_state() const;
+  // Moves the walls with a prescribed motion from t0 to t1 (midpoint rule) and sets their
+  // velocity to the one at t1.
+  void move_walls(double t0, double t1);
+  void wrap_periodic();
+  // Removes fluid particles in an outlet or (EscapePolicy::remove) outside the domain; returns
+  // whether any went.
+  bool remove_leaving_fluid();
 
   ParticleStore& store_;
   SolverOptions options_;
@@ -93,8 +125,11 @@ class Solver {
   std::vector<std::unique_ptr<Pass>> passes_;
   NeighbourList neighbours_;
   CellGrid sort_grid_;
+  std::vector<std::uint8_t> remove_flag_;
   double time_ = 0.0;
   std::size_t steps_ = 0;
+  std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
+  double removed_mass_ = 0.0;
 };
 
 }  // namespace sph

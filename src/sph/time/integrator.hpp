@@ -30,6 +30,8 @@ class Integrator {
   virtual std::string_view name() const = 0;
   // Allocates the fields the scheme keeps between steps.
   virtual void enable_fields(ParticleStore& store) const = 0;
+  // Where in the step the rates are evaluated, as a fraction of dt (moving walls are put there).
+  virtual double evaluation_point() const = 0;
   // Moves the store to the state at which this step's rates are evaluated.
   virtual void predict(ParticleStore& store, double dt) = 0;
   // Advances to the end of the step with the rates just evaluated; afterwards x, v and rho are the

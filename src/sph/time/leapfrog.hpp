@@ -17,6 +17,7 @@ class Leapfrog final : public Integrator {
   explicit Leapfrog(DensityIntegration density = {}) : density_(density) {}
   std::string_view name() const override { return "leapfrog"; }
   void enable_fields(ParticleStore& store) const override;
+  double evaluation_point() const override { return 0.0; }
   void predict(ParticleStore& store, double dt) override;
   void correct(ParticleStore& store, double dt) override;
 

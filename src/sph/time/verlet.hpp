@@ -20,6 +20,7 @@ class Verlet final : public Integrator {
   explicit Verlet(DensityIntegration density = {}) : density_(density) {}
   std::string_view name() const override { return "verlet"; }
   void enable_fields(ParticleStore& store) const override;
+  double evaluation_point() const override { return 0.5; }
   void predict(ParticleStore& store, double dt) override;
   void correct(ParticleStore& store, double dt) override;
 

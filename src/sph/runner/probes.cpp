@@ -1,0 +1,207 @@
+#include "sph/runner/probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/diagnostics/analytic_solutions.hpp"
+#include "sph/diagnostics/dam_break.hpp"
+#include "sph/io/csv_writer.hpp"
+
+namespace sph {
+
+namespace {
+
+Json::Value comparison_json(const Comparison& c) {
+  Json::Value v;
+  v["rms"] = c.rms;
+  v["max"] = c.max;
+  v["points"] = static_cast<Json::UInt64>(c.points);
+  v["delay"] = c.delay;
+  return v;
+}
+
+// Final value and largest absolute value over time of one error column.
+Json::Value error_history(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                          std::size_t column) {
+  Json::Value v;
+  double worst = 0.0;
+  for (const auto& row : values) worst = std::max(worst, std::abs(row[column]));
+  v["final"] = values.empty() ? 0.0 : values.back()[column];
+  v["final_time"] = times.empty() ? 0.0 : times.back();
+  v["max_over_time"] = worst;
+  return v;
+}
+
+// Front and residual column height, compared with Martin & Moyce (1952).
+class DamBreakProbe final : public Probe {
+ public:
+  DamBreakProbe(const Scene& scene, const DamBreakAnalysis& a)
+      : a_(a), dp_(scene.dp), g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)) {
+    geometry_ = {a.L, a.column_height, a.wall_x, a.floor_y,
+                 std::get<TankWalls>(scene.walls.front().shape).interior.x1 - a.wall_x};
+  }
+  std::vector<std::string> columns() const override { return {"front_x", "column_height"}; }
+  std::vector<double> measure(const ParticleStore& s, double) const override {
+    const DamBreakState d = measure_dam_break(s, geometry_, dp_);
+    return {d.front_x, d.column_height};
+  }
+  Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                        const std::filesystem::path* out_dir) const override {
+    std::vector<double> T, Z, tau, H;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      T.push_back(times[k] * std::sqrt(2.0 * g_ / a_.L));
+      Z.push_back(values[k][0] / a_.L);
+      tau.push_back(times[k] * std::sqrt(g_ / a_.L));
+      H.push_back(values[k][1] / a_.column_height);
+    }
+    if (out_dir) {  // for scripts/plot_dam_break.sh
+      io::CsvWriter sim(*out_dir / "dam_break_validation.csv", {"T", "Z", "tau", "H"});
+      for (std::size_t k = 0; k < T.size(); ++k) sim.write_row({T[k], Z[k], tau[k], H[k]});
+      io::CsvWriter front(*out_dir / "martin_moyce_front.csv", {"T", "Z"});
+      for (const ExperimentPoint& e : martin_moyce_front()) front.write_row({e.time, e.value});
+      io::CsvWriter height(*out_dir / "martin_moyce_height.csv", {"tau", "H"});
+      for (const ExperimentPoint& e : martin_moyce_height()) height.write_row({e.time, e.value});
+    }
+    const double tank_length = geometry_.tank_length / a_.L;
+    Json::Value v;
+    v["reference"] = "Martin & Moyce (1952) Phil. Trans. R. Soc. A 244, Tables 2 and 6 (n^2 = 2)";
+    v["applicable"] = std::abs(a_.column_height / a_.L - 2.0) < 1e-9;
+    if (!v["applicable"].asBool())
+      v["note"] = "the tables are for a column of height 2L; this column is " + std::to_string(a_.column_height / a_.L) + " L";
+    v["front_vs_T"] = comparison_json(compare(T, Z, martin_moyce_front(), 0.0, tank_length));
+    const Comparison delayed = best_delay(T, Z, martin_moyce_front(), 0.5, tank_length);
+    v["front_vs_T_best_delay"] = comparison_json(delayed);
+    v["height_vs_tau"] = comparison_json(compare(tau, H, martin_moyce_height()));
+    // The same physical delay on the tau axis (tau = T / sqrt(2)).
+    v["height_vs_tau_same_delay"] =
+        comparison_json(compare(tau, H, martin_moyce_height(), delayed.delay / std::sqrt(2.0)));
+    v["units"] = "front: Z = x/L against T = t sqrt(2g/L); height: H = eta/(2L) against tau = t sqrt(g/L)";
+    return v;
+  }
+
+ private:
+  DamBreakAnalysis a_;
+  DamBreakGeometry geometry_;
+  double dp_, g_;
+};
+
+// Largest speed against U exp(-8 pi^2 t/Re), and the L2 error of the whole velocity field.
+class TaylorGreenProbe final : public Probe {
+ public:
+  TaylorGreenProbe(const Scene& scene, const TaylorGreenAnalysis& a)
+      : exact_{a.U, a.L, scene.solver.mu / scene.solver.eos.rho0}, x0_(scene.solver.domain.x_min),
+        y0_(scene.solver.domain.y_min) {}
+  std::vector<std::string> columns() const override {
+    return {"max_speed", "max_speed_exact", "max_speed_error", "velocity_error_l2"};
+  }
+  std::vector<double> measure(const ParticleStore& s, double t) const override {
+    double max_speed = 0.0, err2 = 0.0, ref2 = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != ParticleKind::fluid) continue;
+      const auto [u, v] = exact_.velocity(s.x[i] - x0_, s.y[i] - y0_, t);
+      max_speed = std::max(max_speed, std::hypot(s.vx[i], s.vy[i]));
+      err2 += (s.vx[i] - u) * (s.vx[i] - u) + (s.vy[i] - v) * (s.vy[i] - v);
+      ref2 += u * u + v * v;
+    }
+    const double exact_max = exact_.U * exact_.decay(t);
+    return {max_speed, exact_max, max_speed / exact_max - 1.0, ref2 > 0.0 ? std::sqrt(err2 / ref2) : 0.0};
+  }
+  Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                        const std::filesystem::path*) const override {
+    Json::Value v;
+    v["reference"] = "Taylor-Green vortex, max speed U exp(-8 pi^2 t / Re)";
+    v["reynolds"] = exact_.U * exact_.L / exact_.nu;
+    v["max_speed_error"] = error_history(times, values, 2);
+    v["velocity_error_l2"] = error_history(times, values, 3);
+    return v;
+  }
+
+ private:
+  TaylorGreen exact_;
+  double x0_, y0_;
+};
+
+// Pressure against rho0 g (surface - y), and the spurious speed of water that should stay at rest.
+class HydrostaticProbe final : public Probe {
+ public:
+  HydrostaticProbe(const Scene& scene, const HydrostaticAnalysis& a)
+      : rho0_(scene.solver.eos.rho0), g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)), surface_(a.surface_y) {
+    depth_ = surface_ - bounding_box(scene.fluids.front().shape).y0;
+  }
+  std::vector<std::string> columns() const override { return {"pressure_error_l2", "max_speed_over_sqrt_gH"}; }
+  std::vector<double> measure(const ParticleStore& s, double) const override {
+    double err2 = 0.0, ref2 = 0.0, max_speed = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != ParticleKind::fluid) continue;
+      const double exact = rho0_ * g_ * (surface_ - s.y[i]);
+      err2 += (s.p[i] - exact) * (s.p[i] - exact);
+      ref2 += exact * exact;
+      max_speed = std::max(max_speed, std::hypot(s.vx[i], s.vy[i]));
+    }
+    return {ref2 > 0.0 ? std::sqrt(err2 / ref2) : 0.0, max_speed / std::sqrt(g_ * depth_)};
+  }
+  Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                        const std::filesystem::path*) const override {
+    Json::Value v;
+    v["reference"] = "hydrostatic pressure rho0 g (surface - y), fluid at rest";
+    v["pressure_error_l2"] = error_history(times, values, 0);
+    v["max_speed_over_sqrt_gH"] = error_history(times, values, 1);
+    return v;
+  }
+
+ private:
+  double rho0_, g_, surface_, depth_;
+};
+
+// Velocity profile against the start-up series of Morris, Fox & Zhu (1997).
+class PoiseuilleProbe final : public Probe {
+ public:
+  PoiseuilleProbe(const Scene& scene, const PoiseuilleAnalysis& a)
+      : exact_{a.y0, a.y1 - a.y0, scene.solver.gravity_x, scene.solver.mu / scene.solver.eos.rho0} {}
+  std::vector<std::string> columns() const override { return {"velocity_error_l2", "centre_velocity", "centre_velocity_exact"}; }
+  std::vector<double> measure(const ParticleStore& s, double t) const override {
+    double err2 = 0.0, count = 0.0, centre = 0.0, centre_count = 0.0;
+    const double mid = exact_.y0 + 0.5 * exact_.L;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != ParticleKind::fluid) continue;
+      const double u = exact_.velocity(s.y[i], t);
+      err2 += (s.vx[i] - u) * (s.vx[i] - u) + s.vy[i] * s.vy[i];
+      count += 1.0;
+      if (std::abs(s.y[i] - mid) < 0.05 * exact_.L) {
+        centre += s.vx[i];
+        centre_count += 1.0;
+      }
+    }
+    // Normalised by the steady peak, so the error is meaningful from t = 0 on.
+    return {std::sqrt(err2 / std::max(count, 1.0)) / exact_.steady_peak(), centre / std::max(centre_count, 1.0),
+            exact_.velocity(mid, t)};
+  }
+  Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                        const std::filesystem::path*) const override {
+    Json::Value v;
+    v["reference"] = "plane Poiseuille start-up, Morris, Fox & Zhu (1997) series; error RMS / steady peak velocity";
+    v["steady_peak_velocity"] = exact_.steady_peak();
+    v["velocity_error_l2"] = error_history(times, values, 0);
+    return v;
+  }
+
+ private:
+  PoiseuilleStartup exact_;
+};
+
+}  // namespace
+
+std::unique_ptr<Probe> make_probe(const Scene& scene) {
+  return std::visit(
+      [&](const auto& a) -> std::unique_ptr<Probe> {
+        using A = std::decay_t<decltype(a)>;
+        if constexpr (std::is_same_v<A, DamBreakAnalysis>) return std::make_unique<DamBreakProbe>(scene, a);
+        if constexpr (std::is_same_v<A, TaylorGreenAnalysis>) return std::make_unique<TaylorGreenProbe>(scene, a);
+        if constexpr (std::is_same_v<A, HydrostaticAnalysis>) return std::make_unique<HydrostaticProbe>(scene, a);
+        if constexpr (std::is_same_v<A, PoiseuilleAnalysis>) return std::make_unique<PoiseuilleProbe>(scene, a);
+        return nullptr;
+      },
+      scene.analysis);
+}
+
+}  // namespace sph

@@ -1,0 +1,29 @@
+#pragma once
+// A probe measures what a scene's analysis compares: extra diagnostics.csv columns at every output
+// time, and at the end the comparison for summary.json. One probe per kind of Analysis.
+
+#include <json/value.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sph/scene/scene.hpp"
+
+namespace sph {
+
+class Probe {
+ public:
+  virtual ~Probe() = default;
+  virtual std::vector<std::string> columns() const = 0;
+  virtual std::vector<double> measure(const ParticleStore& store, double t) const = 0;
+  // The comparison over the whole run; `out_dir` (may be null) for extra files.
+  virtual Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                                const std::filesystem::path* out_dir) const = 0;
+};
+
+// The probe for the scene's analysis; null when it has none.
+std::unique_ptr<Probe> make_probe(const Scene& scene);
+
+}  // namespace sph
