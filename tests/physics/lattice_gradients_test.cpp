@@ -68,7 +68,9 @@ TYPED_TEST(RatesTest, LinearVelocityGivesExactLatticeGradient) {
   const TypeParam kernel{};
   const double h = (std::is_same_v<TypeParam, LinearQuartic> ? 2.6 : 1.3) * dp;
   LinearFlowLattice<TypeParam> lattice(h);
-  RatesPass<TypeParam, true, true> pass(kernel);
+  KernelTable table;
+  KernelGradientPass<TypeParam>(kernel, table).run(lattice.store, lattice.list);
+  RatesPass<true, true> pass(table);
   pass.run(lattice.store, lattice.list);
   const double m = lattice.moment(kernel);
   EXPECT_NEAR(m, 1.0, moment_bound<TypeParam>());
@@ -93,7 +95,9 @@ TYPED_TEST(RatesTest, LinearPressureGivesExactLatticeAcceleration) {
   s.enable(OptionalField::acceleration);
   const double P0 = 5.0e4, bx = -3.0e3, by = 1.1e4;
   for (std::size_t i = 0; i < s.size(); ++i) s.p[i] = P0 + bx * s.x[i] + by * s.y[i];
-  MomentumPass<TypeParam, false, false> pass(kernel, MomentumParameters{0.0, 0.0, 0.0, 0.0, 0.0});
+  KernelTable table;
+  KernelGradientPass<TypeParam>(kernel, table).run(s, lattice.list);
+  MomentumPass<false, false> pass(table, MomentumParameters{0.0, 0.0, 0.0, 0.0, 0.0});
   pass.run(s, lattice.list);
   const double m = lattice.moment(kernel);
   const std::size_t c = lattice.centre;

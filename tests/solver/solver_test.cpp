@@ -139,11 +139,14 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
     return Solver(s, built.solver).pass_names();
   };
   using V = std::vector<std::string>;
-  EXPECT_EQ(passes({}), (V{"tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
-  EXPECT_EQ(passes({"viscosity=0"}), (V{"tait_pressure", "continuity", "momentum_pressure"}));
-  EXPECT_EQ(passes({"viscosity=0", "density=summation"}), (V{"summation_density", "tait_pressure", "momentum_pressure"}));
+  EXPECT_EQ(passes({}),
+            (V{"kernel_gradients", "tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
+  EXPECT_EQ(passes({"viscosity=0"}), (V{"kernel_gradients", "tait_pressure", "continuity", "momentum_pressure"}));
+  EXPECT_EQ(passes({"viscosity=0", "density=summation"}),
+            (V{"kernel_gradients", "summation_density", "tait_pressure", "momentum_pressure"}));
   EXPECT_EQ(passes({"density=summation", "artificial_viscosity=0.01"}),
-            (V{"summation_density", "tait_pressure", "strain_rate", "momentum_pressure_newtonian_artificial_viscosity"}));
+            (V{"kernel_gradients", "summation_density", "tait_pressure", "strain_rate",
+               "momentum_pressure_newtonian_artificial_viscosity"}));
 }
 
 // A wall particle whose neighbours move away keeps rho0 (never sucks fluid in).

@@ -11,8 +11,7 @@
 
 #include <vector>
 
-#include "sph/physics/pair_traversal.hpp"
-#include "sph/physics/pass.hpp"
+#include "sph/physics/kernel_table.hpp"
 
 namespace sph {
 
@@ -23,10 +22,10 @@ struct MomentumParameters {
   double c0 = 0.0;                     // reference sound speed, for the artificial viscosity
 };
 
-template <class Kernel, bool kNewtonian, bool kArtificialViscosity>
+template <bool kNewtonian, bool kArtificialViscosity>
 class MomentumPass final : public Pass {
  public:
-  MomentumPass(Kernel kernel, MomentumParameters parameters) : kernel_(kernel), par_(parameters) {}
+  MomentumPass(const KernelTable& table, MomentumParameters parameters) : table_(table), par_(parameters) {}
   std::string_view name() const override {
     if constexpr (kNewtonian && kArtificialViscosity) return "momentum_pressure_newtonian_artificial_viscosity";
     if constexpr (kNewtonian) return "momentum_pressure_newtonian";
@@ -61,13 +60,13 @@ class MomentumPass final : public Pass {
       const double pi = p_over_rho2_[i];
       for_each_neighbour(s, list, i, [&](const PairGeometry& g) {
         const std::size_t j = g.j;
-        const double F = kernel_.grad_factor(g.r, g.h);
+        const double F = table_.grad_factor[g.pair];
         const double gx = F * g.dx, gy = F * g.dy;
         double pair_pressure = pi + p_over_rho2_[j];
         if constexpr (kArtificialViscosity) {
           const double vdotx = (s.vx[i] - s.vx[j]) * g.dx + (s.vy[i] - s.vy[j]) * g.dy;
           if (vdotx < 0.0) {
-            const double mu_ij = g.h * vdotx / (g.r * g.r + 0.01 * g.h * g.h);
+            const double mu_ij = g.h * vdotx / (g.r2 + 0.01 * g.h * g.h);
             pair_pressure += -par_.artificial_viscosity * par_.c0 * mu_ij / (0.5 * (s.rho[i] + s.rho[j]));
           }
         }
@@ -85,7 +84,7 @@ class MomentumPass final : public Pass {
   }
 
  private:
-  Kernel kernel_;
+  const KernelTable& table_;
   MomentumParameters par_;
   std::vector<double> p_over_rho2_, txx_, txy_, tyy_;
 };

@@ -8,31 +8,36 @@
 // Wall particles get both: their density follows continuity (dynamic boundaries, Crespo) and their
 // strain rate carries the wall's shear into the viscous force.
 
-#include "sph/physics/pair_traversal.hpp"
-#include "sph/physics/pass.hpp"
+#include <vector>
+
+#include "sph/physics/kernel_table.hpp"
 
 namespace sph {
 
-template <class Kernel, bool kContinuity, bool kStrainRate>
+template <bool kContinuity, bool kStrainRate>
 class RatesPass final : public Pass {
   static_assert(kContinuity || kStrainRate, "a rates pass with nothing to compute");
 
  public:
-  explicit RatesPass(Kernel kernel) : kernel_(kernel) {}
+  explicit RatesPass(const KernelTable& table) : table_(table) {}
   std::string_view name() const override {
     return kContinuity && kStrainRate ? "continuity_and_strain_rate" : kContinuity ? "continuity" : "strain_rate";
   }
   void run(ParticleStore& s, const NeighbourList& list) override {
+    if constexpr (kStrainRate) {  // V_j = m_j / rho_j once per particle
+      volume_.resize(s.size());
+      parallel_for_particles(s.size(), [&](std::size_t i) { volume_[i] = s.m[i] / s.rho[i]; });
+    }
     parallel_for_particles(s.size(), [&](std::size_t i) {
       const double vxi = s.vx[i], vyi = s.vy[i];
       double drho = 0.0, sxx = 0.0, sxy = 0.0, syx = 0.0, syy = 0.0;  // s_ab = sum V_j v_ji^b dW/dx^a
       for_each_neighbour(s, list, i, [&](const PairGeometry& g) {
-        const double F = kernel_.grad_factor(g.r, g.h);
+        const double F = table_.grad_factor[g.pair];
         const double gx = F * g.dx, gy = F * g.dy;  // grad_i W_ij
         const double vjx = s.vx[g.j] - vxi, vjy = s.vy[g.j] - vyi;
         if constexpr (kContinuity) drho -= s.m[g.j] * (vjx * gx + vjy * gy);
         if constexpr (kStrainRate) {
-          const double V = s.m[g.j] / s.rho[g.j];
+          const double V = volume_[g.j];
           sxx += V * vjx * gx;
           sxy += V * vjy * gx;
           syx += V * vjx * gy;
@@ -50,7 +55,8 @@ class RatesPass final : public Pass {
   }
 
  private:
-  Kernel kernel_;
+  const KernelTable& table_;
+  std::vector<double> volume_;
 };
 
 }  // namespace sph

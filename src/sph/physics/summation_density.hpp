@@ -16,7 +16,7 @@ class SummationDensityPass final : public Pass {
   void run(ParticleStore& s, const NeighbourList& list) override {
     parallel_for_particles(s.size(), [&](std::size_t i) {
       double rho = s.m[i] * kernel_.W(0.0, s.h[i]);
-      for_each_neighbour(s, list, i, [&](const PairGeometry& g) { rho += s.m[g.j] * kernel_.W(g.r, g.h); });
+      for_each_neighbour(s, list, i, [&](const PairGeometry& g) { rho += s.m[g.j] * kernel_.W(g.r(), g.h); });
       s.rho[i] = s.kind[i] == ParticleKind::fluid || rho >= wall_floor_ ? rho : wall_floor_;
     });
   }

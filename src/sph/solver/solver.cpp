@@ -7,6 +7,7 @@
 
 #include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
+#include "sph/physics/kernel_table.hpp"
 #include "sph/physics/momentum.hpp"
 #include "sph/physics/pressure.hpp"
 #include "sph/physics/rates.hpp"
@@ -22,26 +23,27 @@ auto with_flag(bool flag, F&& f) {
   return flag ? f(std::true_type{}) : f(std::false_type{});
 }
 
+// The pipeline for one kernel type K. Only the kernel-table and summation passes see the kernel;
+// the others read the per-pair gradient factors from the table.
 template <class K>
-std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o) {
+std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o, KernelTable& table) {
   std::vector<std::unique_ptr<Pass>> passes;
   const bool continuity = o.density == DensityForm::continuity;
   const bool newtonian = o.mu > 0.0;
+  passes.push_back(std::make_unique<KernelGradientPass<K>>(kernel, table));
   if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel, o.eos.rho0));
   passes.push_back(std::make_unique<PressurePass>(o.eos));
-  if (continuity || newtonian) {
-    with_flag(continuity, [&](auto c) {
-      with_flag(newtonian, [&](auto v) {
-        if constexpr (c.value || v.value) passes.push_back(std::make_unique<RatesPass<K, c.value, v.value>>(kernel));
-        return 0;
-      });
+  with_flag(continuity, [&](auto c) {
+    with_flag(newtonian, [&](auto v) {
+      if constexpr (c.value || v.value) passes.push_back(std::make_unique<RatesPass<c.value, v.value>>(table));
       return 0;
     });
-  }
+    return 0;
+  });
   const MomentumParameters momentum{o.gravity_x, o.gravity_y, o.mu, o.artificial_viscosity, o.eos.c0};
   with_flag(newtonian, [&](auto v) {
     with_flag(o.artificial_viscosity > 0.0, [&](auto av) {
-      passes.push_back(std::make_unique<MomentumPass<K, v.value, av.value>>(kernel, momentum));
+      passes.push_back(std::make_unique<MomentumPass<v.value, av.value>>(table, momentum));
       return 0;
     });
     return 0;
@@ -70,7 +72,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
   store_.enable(OptionalField::acceleration);
   store_.enable(OptionalField::density_rate);
   if (options_.mu > 0.0) store_.enable(OptionalField::strain_rate);
-  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_); }, options_.kernel);
+  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, kernel_table_); }, options_.kernel);
   options_.time_step.mu = options_.mu;
   options_.time_step.artificial_viscosity = options_.artificial_viscosity;
   evaluate();
