@@ -324,22 +324,25 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
     }
   }
 
-  // Domain: given, or the walls' outer box (unbounded above an open tank).
+  // Domain: given, or the box around the walls and the fluid (unbounded above an open tank).
   Domain& d = o.domain;
   const SceneSection domain = top.section("domain");
   if (domain.has("box")) {
     const Rectangle box = read_rectangle(domain, "box");
     d = {box.x0, box.x1, box.y0, box.y1};
   } else if (!scene.walls.empty()) {
-    d = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const Wall& w : scene.walls) {
-      const Rectangle e = wall_extent(w, scene.dp);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    d = {inf, -inf, inf, -inf};
+    auto include = [&](const Rectangle& e) {
       d.x_min = std::min(d.x_min, e.x0);
       d.x_max = std::max(d.x_max, e.x1);
       d.y_min = std::min(d.y_min, e.y0);
-      const auto* tank = std::get_if<TankWalls>(&w.shape);
-      d.y_max = std::max(d.y_max, tank && !tank->closed_top ? std::numeric_limits<double>::infinity() : e.y1);
+      d.y_max = std::max(d.y_max, e.y1);
+    };
+    for (const FluidRegion& f : scene.fluids) include(bounding_box(f.shape));
+    for (const Wall& w : scene.walls) {
+      include(wall_extent(w, scene.dp));
+      if (const auto* tank = std::get_if<TankWalls>(&w.shape); tank && !tank->closed_top) d.y_max = inf;
     }
   }
   const std::string periodic = domain.choice("periodic", {"none", "x", "y", "xy"}, "none");

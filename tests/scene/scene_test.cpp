@@ -1,0 +1,243 @@
+// Scene files: what is accepted, what is built from it, and what is refused (with the key and line).
+#include "sph/scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sph/scene/builtin_scenes.hpp"
+#include "sph/scene/expression.hpp"
+
+namespace sph {
+namespace {
+
+const std::string minimal = R"(name: box
+dp: 0.01
+c0: 20
+fluid:
+  - rectangle: [0, 0, 0.2, 0.1]
+walls:
+  - tank: [0, 0, 0.4, 0.3]
+)";
+
+// The message of the SceneError that parsing `yaml` (with `sets`) throws; "" if none.
+std::string refusal(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    parse_scene(yaml, "case.yaml", sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_refused(const std::string& yaml, const std::string& fragment, const std::vector<std::string>& sets = {}) {
+  const std::string message = refusal(yaml, sets);
+  EXPECT_NE(message, "") << "accepted, expected a refusal mentioning: " << fragment;
+  EXPECT_NE(message.find(fragment), std::string::npos) << "message: " << message;
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(Expression, ArithmeticFunctionsParametersAndVariables) {
+  const ParameterTable p{{"L", 2.0}, {"g", 9.81}};
+  EXPECT_DOUBLE_EQ(evaluate_expression("4*L", p), 8.0);
+  EXPECT_DOUBLE_EQ(evaluate_expression("-2^2 + 10/4", p), -1.5);
+  EXPECT_DOUBLE_EQ(evaluate_expression("2^3^2", p), 512.0);  // right-associative
+  EXPECT_DOUBLE_EQ(evaluate_expression("20*sqrt(g*L)", p), 20.0 * std::sqrt(9.81 * 2.0));
+  EXPECT_DOUBLE_EQ(evaluate_expression("max(1, min(L, 3)) + 1.5e-3", p), 2.0015);
+  const Expression f("sin(2*pi*x)*cos(2*pi*y) + L", p, {"x", "y"});
+  EXPECT_NEAR(f({0.25, 0.0}), 3.0, 1e-15);
+  EXPECT_FALSE(f.is_constant());
+  EXPECT_THROW(evaluate_expression("2*", p), ExpressionError);
+  EXPECT_THROW(evaluate_expression("H/2", p), ExpressionError);
+  EXPECT_THROW(evaluate_expression("sqrt(1, 2)", p), ExpressionError);
+  EXPECT_THROW(evaluate_expression("(1 + 2", p), ExpressionError);
+}
+
+TEST(Scene, BuiltinDamBreakParsesWithThePaperNumbers) {
+  const auto builtin = find_builtin_scene("dam_break");
+  ASSERT_TRUE(builtin.has_value());
+  const Scene scene = parse_scene(std::string(builtin->yaml), "dam_break");
+  const BuiltScene built = build_scene(scene);
+  EXPECT_EQ(built.particles.count(ParticleKind::fluid), 3200u);  // 40 x 80, the paper's Fig. 3
+  EXPECT_NEAR(scene.dp, 0.146 / 40, 1e-15);
+  EXPECT_TRUE(std::holds_alternative<DamBreakAnalysis>(scene.analysis));
+  // Hydrostatic start: the deepest fluid particle carries rho0 g (2L - dp/2).
+  double p_max = 0.0;
+  for (std::size_t i = 0; i < built.particles.size(); ++i)
+    if (built.particles.kind[i] == ParticleKind::fluid) p_max = std::max(p_max, built.particles.p[i]);
+  EXPECT_NEAR(p_max, 1000.0 * 9.81 * (0.292 - 0.5 * scene.dp), 1e-9);
+}
+
+TEST(Scene, OverridesSetKeysParametersAndPaths) {
+  const auto builtin = find_builtin_scene("dam_break");
+  const Scene scene = parse_scene(std::string(builtin->yaml), "dam_break",
+                                  {"kernel=cubic", "integrator=leapfrog", "end_time=0.5", "resolution=20", "walls.0.layers=4"});
+  EXPECT_EQ(kernel_name(scene.solver.kernel), "cubic");
+  EXPECT_EQ(scene.solver.integrator, IntegratorKind::leapfrog);
+  EXPECT_EQ(scene.end_time, 0.5);
+  EXPECT_NEAR(scene.dp, 0.146 / 20, 1e-15);
+  EXPECT_EQ(scene.walls.front().layers, 4);
+  EXPECT_EQ(build_scene(scene).particles.count(ParticleKind::fluid), 800u);
+}
+
+TEST(Scene, LiqDefaultsToTheSameSupportRadius) {
+  const Scene scene = parse_scene(minimal, "case.yaml", {"kernel=liq"});
+  EXPECT_DOUBLE_EQ(scene.h_over_dp * kernel_support(scene.solver.kernel), 2.6);
+}
+
+TEST(Scene, ShapesLatticesAndFields) {
+  const std::string yaml = R"(dp: 0.01
+c0: 20
+gravity: [0, 0]
+parameters:
+  U: 0.5
+fluid:
+  - circle: {centre: [0.5, 0.5], radius: 0.1}
+    lattice: hexagonal
+    velocity: [U*y, -U*x]
+    pressure: 100*x
+  - polygon: [[0.1, 0.1], [0.3, 0.1], [0.3, 0.2], [0.2, 0.2], [0.2, 0.3], [0.1, 0.3]]
+    pressure: zero
+domain:
+  box: [0, 0, 1, 1]
+)";
+  const Scene scene = parse_scene(yaml, "case.yaml");
+  const BuiltScene built = build_scene(scene);
+  const ParticleStore& s = built.particles;
+  std::size_t in_circle = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (std::hypot(s.x[i] - 0.5, s.y[i] - 0.5) < 0.1) {
+      ++in_circle;
+      EXPECT_NEAR(s.vx[i], 0.5 * s.y[i], 1e-15);
+      EXPECT_NEAR(s.vy[i], -0.5 * s.x[i], 1e-15);
+      EXPECT_NEAR(s.p[i], 100.0 * s.x[i], 1e-12);
+      EXPECT_NEAR(s.m[i], 1000.0 * 0.01 * 0.01 * std::sqrt(3.0) / 2.0, 1e-15);  // hexagonal cell
+    } else {
+      EXPECT_EQ(s.p[i], 0.0);
+    }
+  }
+  // A hexagonal lattice holds pi r^2 / (dp^2 sqrt(3)/2) particles, give or take the rim.
+  EXPECT_NEAR(static_cast<double>(in_circle), 3.14159 * 0.01 / (1e-4 * std::sqrt(3.0) / 2.0), 20.0);
+  EXPECT_EQ(s.size(), in_circle + 300u);  // the L-shaped polygon: 3 cells of 10 x 10
+}
+
+TEST(Scene, MovingWallFollowsItsLaw) {
+  const std::string yaml = minimal + R"(  - plate: [0.3, 0.05, 0.33, 0.15]
+    layers: 1
+    velocity: [-0.1, 0]
+)";
+  Scene scene = parse_scene(yaml, "case.yaml");
+  BuiltScene built = build_scene(scene);
+  ASSERT_EQ(built.solver.wall_motions.size(), 1u);
+  ParticleStore& s = built.particles;
+  double x_before = 0.0;
+  std::size_t plate = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.id[i] >= built.solver.wall_motions[0].first_id && s.id[i] < built.solver.wall_motions[0].end_id) {
+      x_before += s.x[i];
+      ++plate;
+    }
+  Solver solver(s, built.solver);
+  while (solver.time() < 0.05) solver.step(0.05 - solver.time());
+  double x_after = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.id[i] >= built.solver.wall_motions[0].first_id && s.id[i] < built.solver.wall_motions[0].end_id) {
+      x_after += s.x[i];
+      EXPECT_DOUBLE_EQ(s.vx[i], -0.1);
+    }
+  EXPECT_EQ(plate, 30u);  // 3 x 10 particles
+  EXPECT_NEAR((x_after - x_before) / static_cast<double>(plate), -0.1 * 0.05, 1e-12);
+}
+
+TEST(Scene, OutletRemovesAndCountsFluid) {
+  const std::string yaml = replace(minimal, "c0: 20\n", "c0: 20\ngravity: [0, -9.81]\n") + R"(outlets:
+  - rectangle: [0, -1, 0.4, 0.02]
+)";
+  Scene scene = parse_scene(yaml, "case.yaml");
+  BuiltScene built = build_scene(scene);
+  const std::size_t fluid0 = built.particles.count(ParticleKind::fluid);
+  Solver solver(built.particles, built.solver);
+  solver.step();
+  EXPECT_EQ(solver.removed_at_outlets(), 40u);  // the bottom two rows lie inside it
+  EXPECT_EQ(built.particles.count(ParticleKind::fluid), fluid0 - 40u);
+  EXPECT_EQ(solver.neighbours().size(), built.particles.size());
+}
+
+// Issue 3's bad input: refused before the run, naming the key and the line.
+TEST(SceneErrors, SyntaxErrorNamesTheLine) {
+  expect_refused("dp: 0.01\nc0: [20\nfluid: x\n", "case.yaml:");
+  expect_refused("dp: 0.01\nc0: [20\nfluid: x\n", "YAML syntax error");
+}
+
+TEST(SceneErrors, UnknownKeyNamesKeyAndLine) {
+  expect_refused(replace(minimal, "c0: 20", "c0: 20\nkernl: cubic"), "case.yaml:4: 'kernl': unknown key");
+  expect_refused(replace(minimal, "  - tank:", "  - tank_:"), "walls.0");
+  expect_refused(minimal, "'foo'", {"foo=1"});
+}
+
+TEST(SceneErrors, WrongTypes) {
+  expect_refused(replace(minimal, "c0: 20", "c0: fast"), "'c0'");
+  expect_refused(replace(minimal, "c0: 20", "c0: [1, 2]"), "expected a number");
+  expect_refused(replace(minimal, "rectangle: [0, 0, 0.2, 0.1]", "rectangle: [0, 0, 0.2]"), "expected 4 numbers");
+  expect_refused(minimal, "unknown value 'quintic'", {"kernel=quintic"});
+  expect_refused(minimal + "    layers: 2.5\n", "whole number");
+}
+
+TEST(SceneErrors, ImpossibleValues) {
+  expect_refused(replace(minimal, "dp: 0.01", "dp: -0.01"), "case.yaml:2: 'dp': particle spacing must be > 0");
+  expect_refused(replace(minimal, "c0: 20", "c0: 0"), "'c0': speed of sound must be > 0");
+  expect_refused(minimal, "--set end_time: 'end_time': must be >= 0", {"end_time=-1"});
+  expect_refused(replace(minimal, "rectangle: [0, 0, 0.2, 0.1]", "rectangle: [0, 0, 0.5, 0.1]"),
+                 "does not fit inside the tank");
+  expect_refused(minimal, "'gamma'", {"gamma=9"});
+  expect_refused(minimal, "'cfl'", {"cfl=2"});
+}
+
+// Issue 4's bad input: refused with a message naming the region.
+std::string with_regions(const std::string& fluid, const std::string& walls = "", const std::string& extra = "") {
+  return "dp: 0.01\nc0: 20\nfluid:\n" + fluid + (walls.empty() ? "" : "walls:\n" + walls) + extra;
+}
+
+TEST(SceneErrors, OverlappingAndEmptyRegions) {
+  const std::string a = "  - rectangle: [0, 0, 0.2, 0.1]\n";
+  expect_refused(with_regions(a + "  - name: blob\n    circle: {centre: [0.2, 0.1], radius: 0.05}\n"),
+                 "blob overlaps fluid.0");
+  // Touching along an edge is not overlapping.
+  EXPECT_EQ(refusal(with_regions(a + "  - rectangle: [0.2, 0, 0.3, 0.1]\n")), "");
+  expect_refused(with_regions("  - rectangle: [0, 0, 0.005, 0.1]\n"), "fluid.0 is empty");
+  expect_refused(with_regions("  - circle: {centre: [0, 0], radius: -1}\n"), "'fluid.0.circle'");
+  expect_refused(with_regions("  - rectangle: [0, 0, 1, 1]\n    circle: {centre: [0, 0], radius: 1}\n"), "exactly one");
+}
+
+TEST(SceneErrors, FluidInsideAWall) {
+  expect_refused(with_regions("  - rectangle: [0, 0, 0.2, 0.1]\n", "  - name: baffle\n    plate: [0.1, 0.05, 0.15, 0.3]\n"),
+                 "fluid.0 lies (partly) inside the wall baffle");
+  // A segment wall lies on the right of a -> b: a floor drawn left to right holds the fluid above it.
+  EXPECT_EQ(refusal(with_regions("  - rectangle: [0, 0, 0.2, 0.1]\n", "  - segment: [[0, 0], [0.2, 0]]\n")), "");
+  expect_refused(with_regions("  - rectangle: [0, 0, 0.2, 0.1]\n", "  - segment: [[0.2, 0.05], [0, 0.05]]\n"),
+                 "inside the wall walls.0");
+}
+
+TEST(SceneErrors, SelfCrossingPolygon) {
+  expect_refused(with_regions("  - polygon: [[0, 0], [0.2, 0.2], [0.2, 0], [0, 0.2]]\n"), "'fluid.0.polygon'");
+}
+
+TEST(SceneErrors, PeriodicAxisWithWallsAcrossIt) {
+  const std::string fluid = "  - rectangle: [0, 0, 0.2, 0.1]\n";
+  const std::string periodic = "domain:\n  box: [0, -0.05, 0.2, 0.2]\n  periodic: x\n";
+  // Channel walls along x are fine; a tank's side walls cut across the periodic x axis.
+  EXPECT_EQ(refusal(with_regions(fluid, "  - segment: [[0, 0], [0.2, 0]]\n", periodic)), "");
+  expect_refused(with_regions(fluid, "  - name: tank\n    tank: [0, 0, 0.2, 0.15]\n", periodic),
+                 "the wall tank lies across the periodic x axis");
+  expect_refused(with_regions(fluid, "", "domain:\n  periodic: x\n"), "needs finite limits");
+  expect_refused(with_regions(fluid, "", "domain:\n  box: [0, 0, 0.205, 0.2]\n  periodic: x\n"),
+                 "not a whole number of particle spacings");
+}
+
+}  // namespace
+}  // namespace sph
