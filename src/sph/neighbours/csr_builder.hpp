@@ -22,8 +22,9 @@ class CsrBuilder {
   // different threads must not share one.
   class alignas(64) Writer {
    public:
-    // Room for up to `count` more neighbours of the open list, valid until the next room().
-    // Write candidates there unconditionally and keep() those that are neighbours: branch-free.
+    // Room for up to `count` more neighbours of the open list, valid until the next room(). A
+    // search writes every candidate there, advancing its count only for neighbours (no branch),
+    // then keep()s that count.
     std::uint32_t* room(std::size_t count) {
       if (used_ + count > buffer_.size()) buffer_.resize(std::max(2 * buffer_.size(), used_ + count));
       return buffer_.data() + used_;
@@ -89,9 +90,10 @@ class CsrBuilder {
  private:
   // Lists from a cell-sorted store come out sorted, or as a few sorted runs, which insertion sort
   // handles in near-linear time. Other lists are close to random: there a rank sort (each value
-  // goes to the place given by the count of smaller ones; the values are distinct) is about twice
-  // as fast, having no data-dependent branch, while insertion sort mispredicts once per element.
-  // The count of descending steps tells the two cases apart.
+  // goes to the place given by the count of smaller ones; the values are distinct) is 1.2 to 2
+  // times faster, having no data-dependent branch, while insertion sort mispredicts about once
+  // per element. The count of descending steps tells the two cases apart; the threshold (one per
+  // four values) was the best of those tried on recorded quadtree and linked-cell lists.
   static void sort_small(std::uint32_t* first, std::uint32_t* last) {
     const std::ptrdiff_t n = last - first;
     std::ptrdiff_t descents = 0;
@@ -100,7 +102,7 @@ class CsrBuilder {
     constexpr std::ptrdiff_t rank_sort_max = 64;
     if (n > rank_sort_max) {
       std::sort(first, last);
-    } else if (6 * descents <= n) {
+    } else if (4 * descents <= n) {
       for (std::uint32_t* a = first + 1; a < last; ++a) {
         const std::uint32_t v = *a;
         std::uint32_t* b = a;

@@ -196,7 +196,7 @@ void QuadtreeSearch::build(const SearchInput& in, NeighbourList& out) {
       n, leaves_.size(),
       [&](std::size_t item, CsrBuilder::Writer& writer) {
         const Node& leaf = nodes_[leaves_[item]];
-        std::vector<std::uint32_t>& near = near_leaves_[static_cast<std::size_t>(omp_get_thread_num())];
+        std::vector<std::uint32_t>& near = near_leaves_[static_cast<std::size_t>(omp_get_thread_num())].nodes;
         collect_near_leaves(leaf, support, near);
         for (std::uint32_t k = leaf.begin; k < leaf.end; ++k) {
           const double xi = particles_.x[k], yi = particles_.y[k], hi = particles_.h[k];

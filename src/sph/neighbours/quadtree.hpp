@@ -41,6 +41,12 @@ class QuadtreeSearch final : public NeighbourSearch {
     std::uint32_t child_count = 0;     // 0 for a leaf
   };
 
+  // One thread's list of the leaves near the leaf it visits; a cache line of its own, as the
+  // list's size changes all the time.
+  struct alignas(64) NearLeaves {
+    std::vector<std::uint32_t> nodes;
+  };
+
   void compute_keys(const SearchInput& in);
   void split(std::uint32_t index, int level, std::uint64_t prefix);
   void fit_boxes();
@@ -56,7 +62,7 @@ class QuadtreeSearch final : public NeighbourSearch {
   GatheredParticles particles_;           // in tree order
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaves_;     // in tree order
-  std::vector<std::vector<std::uint32_t>> near_leaves_;  // per thread, for the leaf it visits
+  std::vector<NearLeaves> near_leaves_;   // per thread
   CsrBuilder csr_;
 };
 
