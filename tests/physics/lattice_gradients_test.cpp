@@ -10,6 +10,7 @@
 #include "sph/kernels/kernels.hpp"
 #include "sph/neighbours/linked_cells.hpp"
 #include "sph/physics/momentum.hpp"
+#include "sph/physics/pair_table.hpp"
 #include "sph/physics/rates.hpp"
 
 namespace sph {
@@ -68,8 +69,8 @@ TYPED_TEST(RatesTest, LinearVelocityGivesExactLatticeGradient) {
   const TypeParam kernel{};
   const double h = (std::is_same_v<TypeParam, LinearQuartic> ? 2.6 : 1.3) * dp;
   LinearFlowLattice<TypeParam> lattice(h);
-  KernelTable table;
-  KernelGradientPass<TypeParam>(kernel, table).run(lattice.store, lattice.list);
+  PairTable table;
+  PairTablePass<TypeParam, false, false>(kernel, {}, table).run(lattice.store, lattice.list);
   RatesPass<true, true> pass(table);
   pass.run(lattice.store, lattice.list);
   const double m = lattice.moment(kernel);
@@ -95,8 +96,8 @@ TYPED_TEST(RatesTest, LinearPressureGivesExactLatticeAcceleration) {
   s.enable(OptionalField::acceleration);
   const double P0 = 5.0e4, bx = -3.0e3, by = 1.1e4;
   for (std::size_t i = 0; i < s.size(); ++i) s.p[i] = P0 + bx * s.x[i] + by * s.y[i];
-  KernelTable table;
-  KernelGradientPass<TypeParam>(kernel, table).run(s, lattice.list);
+  PairTable table;
+  PairTablePass<TypeParam, false, false>(kernel, {}, table).run(s, lattice.list);
   MomentumPass<false, false> pass(table, MomentumParameters{0.0, 0.0, 0.0, 0.0, 0.0});
   pass.run(s, lattice.list);
   const double m = lattice.moment(kernel);

@@ -140,12 +140,12 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
   };
   using V = std::vector<std::string>;
   EXPECT_EQ(passes({}),
-            (V{"kernel_gradients", "tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
-  EXPECT_EQ(passes({"viscosity=0"}), (V{"kernel_gradients", "tait_pressure", "continuity", "momentum_pressure"}));
+            (V{"pair_kernel_gradients", "tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
+  EXPECT_EQ(passes({"viscosity=0"}), (V{"pair_kernel_gradients", "tait_pressure", "continuity", "momentum_pressure"}));
   EXPECT_EQ(passes({"viscosity=0", "density=summation"}),
-            (V{"kernel_gradients", "summation_density", "tait_pressure", "momentum_pressure"}));
+            (V{"pair_kernel_values_and_gradients", "summation_density", "tait_pressure", "momentum_pressure"}));
   EXPECT_EQ(passes({"density=summation", "artificial_viscosity=0.01"}),
-            (V{"kernel_gradients", "summation_density", "tait_pressure", "strain_rate",
+            (V{"pair_kernel_values_and_gradients", "summation_density", "tait_pressure", "strain_rate",
                "momentum_pressure_newtonian_artificial_viscosity"}));
 }
 

@@ -11,7 +11,9 @@
 
 #include <vector>
 
-#include "sph/physics/kernel_table.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/physics/pair_traversal.hpp"
+#include "sph/physics/pass.hpp"
 
 namespace sph {
 
@@ -25,7 +27,7 @@ struct MomentumParameters {
 template <bool kNewtonian, bool kArtificialViscosity>
 class MomentumPass final : public Pass {
  public:
-  MomentumPass(const KernelTable& table, MomentumParameters parameters) : table_(table), par_(parameters) {}
+  MomentumPass(const PairTable& table, MomentumParameters parameters) : table_(table), par_(parameters) {}
   std::string_view name() const override {
     if constexpr (kNewtonian && kArtificialViscosity) return "momentum_pressure_newtonian_artificial_viscosity";
     if constexpr (kNewtonian) return "momentum_pressure_newtonian";
@@ -58,15 +60,15 @@ class MomentumPass final : public Pass {
       }
       double ax = 0.0, ay = 0.0;
       const double pi = p_over_rho2_[i];
-      for_each_neighbour(s, list, i, [&](const PairGeometry& g) {
+      for_each_pair(table_, list, i, [&](const PairTerm& g) {
         const std::size_t j = g.j;
-        const double F = table_.grad_factor[g.pair];
-        const double gx = F * g.dx, gy = F * g.dy;
+        const double gx = g.F * g.dx, gy = g.F * g.dy;
         double pair_pressure = pi + p_over_rho2_[j];
         if constexpr (kArtificialViscosity) {
           const double vdotx = (s.vx[i] - s.vx[j]) * g.dx + (s.vy[i] - s.vy[j]) * g.dy;
           if (vdotx < 0.0) {
-            const double mu_ij = g.h * vdotx / (g.r2 + 0.01 * g.h * g.h);
+            const double h = 0.5 * (s.h[i] + s.h[j]);
+            const double mu_ij = h * vdotx / (g.r2() + 0.01 * h * h);
             pair_pressure += -par_.artificial_viscosity * par_.c0 * mu_ij / (0.5 * (s.rho[i] + s.rho[j]));
           }
         }
@@ -84,7 +86,7 @@ class MomentumPass final : public Pass {
   }
 
  private:
-  const KernelTable& table_;
+  const PairTable& table_;
   MomentumParameters par_;
   std::vector<double> p_over_rho2_, txx_, txy_, tyy_;
 };

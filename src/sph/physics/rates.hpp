@@ -10,7 +10,9 @@
 
 #include <vector>
 
-#include "sph/physics/kernel_table.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/physics/pair_traversal.hpp"
+#include "sph/physics/pass.hpp"
 
 namespace sph {
 
@@ -19,7 +21,7 @@ class RatesPass final : public Pass {
   static_assert(kContinuity || kStrainRate, "a rates pass with nothing to compute");
 
  public:
-  explicit RatesPass(const KernelTable& table) : table_(table) {}
+  explicit RatesPass(const PairTable& table) : table_(table) {}
   std::string_view name() const override {
     return kContinuity && kStrainRate ? "continuity_and_strain_rate" : kContinuity ? "continuity" : "strain_rate";
   }
@@ -31,9 +33,8 @@ class RatesPass final : public Pass {
     parallel_for_particles(s.size(), [&](std::size_t i) {
       const double vxi = s.vx[i], vyi = s.vy[i];
       double drho = 0.0, sxx = 0.0, sxy = 0.0, syx = 0.0, syy = 0.0;  // s_ab = sum V_j v_ji^b dW/dx^a
-      for_each_neighbour(s, list, i, [&](const PairGeometry& g) {
-        const double F = table_.grad_factor[g.pair];
-        const double gx = F * g.dx, gy = F * g.dy;  // grad_i W_ij
+      for_each_pair(table_, list, i, [&](const PairTerm& g) {
+        const double gx = g.F * g.dx, gy = g.F * g.dy;  // grad_i W_ij
         const double vjx = s.vx[g.j] - vxi, vjy = s.vy[g.j] - vyi;
         if constexpr (kContinuity) drho -= s.m[g.j] * (vjx * gx + vjy * gy);
         if constexpr (kStrainRate) {
@@ -55,7 +56,7 @@ class RatesPass final : public Pass {
   }
 
  private:
-  const KernelTable& table_;
+  const PairTable& table_;
   std::vector<double> volume_;
 };
 

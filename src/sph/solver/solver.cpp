@@ -7,7 +7,7 @@
 
 #include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
-#include "sph/physics/kernel_table.hpp"
+#include "sph/physics/pair_table.hpp"
 #include "sph/physics/momentum.hpp"
 #include "sph/physics/pressure.hpp"
 #include "sph/physics/rates.hpp"
@@ -23,15 +23,23 @@ auto with_flag(bool flag, F&& f) {
   return flag ? f(std::true_type{}) : f(std::false_type{});
 }
 
-// The pipeline for one kernel type K. Only the kernel-table and summation passes see the kernel;
-// the others read the per-pair gradient factors from the table.
+// The pipeline for one kernel type K. Only the pair-table and summation passes see the kernel;
+// the others read the per-pair separations and gradient factors from the table.
 template <class K>
-std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o, KernelTable& table) {
+std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o, PairTable& table) {
   std::vector<std::unique_ptr<Pass>> passes;
   const bool continuity = o.density == DensityForm::continuity;
   const bool newtonian = o.mu > 0.0;
-  passes.push_back(std::make_unique<KernelGradientPass<K>>(kernel, table));
-  if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel, o.eos.rho0));
+  const Domain& d = o.domain;
+  const Periodicity periodicity{d.periodic_x ? d.x_max - d.x_min : 0.0, d.periodic_y ? d.y_max - d.y_min : 0.0};
+  with_flag(d.periodic_x || d.periodic_y, [&](auto periodic) {
+    with_flag(!continuity, [&](auto with_w) {
+      passes.push_back(std::make_unique<PairTablePass<K, periodic.value, with_w.value>>(kernel, periodicity, table));
+      return 0;
+    });
+    return 0;
+  });
+  if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel, table, o.eos.rho0));
   passes.push_back(std::make_unique<PressurePass>(o.eos));
   with_flag(continuity, [&](auto c) {
     with_flag(newtonian, [&](auto v) {
@@ -72,7 +80,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
   store_.enable(OptionalField::acceleration);
   store_.enable(OptionalField::density_rate);
   if (options_.mu > 0.0) store_.enable(OptionalField::strain_rate);
-  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, kernel_table_); }, options_.kernel);
+  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, pair_table_); }, options_.kernel);
   options_.time_step.mu = options_.mu;
   options_.time_step.artificial_viscosity = options_.artificial_viscosity;
   evaluate();

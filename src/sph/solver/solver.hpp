@@ -20,7 +20,7 @@
 #include "sph/particles/cell_grid.hpp"
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/equation_of_state.hpp"
-#include "sph/physics/kernel_table.hpp"
+#include "sph/physics/pair_traversal.hpp"
 #include "sph/physics/pass.hpp"
 #include "sph/time/integrator.hpp"
 #include "sph/time/time_step.hpp"
@@ -123,7 +123,7 @@ class Solver {
   double support_;
   std::unique_ptr<NeighbourSearch> search_;
   std::unique_ptr<Integrator> integrator_;
-  KernelTable kernel_table_;  // before passes_: they refer to it
+  PairTable pair_table_;  // before passes_: they refer to it
   std::vector<std::unique_ptr<Pass>> passes_;
   NeighbourList neighbours_;
   CellGrid sort_grid_;

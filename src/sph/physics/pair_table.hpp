@@ -1,0 +1,75 @@
+#pragma once
+// Fills the PairTable (pair_traversal.hpp) once per evaluation. Each unordered pair is evaluated
+// once: the entry (i, j) with j < i is copied from (j, i), found by binary search in j's sorted
+// list, with the separation negated. That halves the kernel evaluations (an exp for the Gaussian,
+// the costliest part of a pair) and makes the table exactly antisymmetric.
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/particles/particle_store.hpp"
+#include "sph/physics/pair_traversal.hpp"
+#include "sph/physics/pass.hpp"
+
+namespace sph {
+
+// Periodic lengths of the domain; 0 on an open axis.
+struct Periodicity {
+  double lx = 0.0, ly = 0.0;
+};
+
+// The separation across a periodic length: the nearest image. Odd in d (nearbyint rounds half
+// to even), so the table stays antisymmetric.
+inline double minimum_image(double d, double length) { return d - length * std::nearbyint(d / length); }
+
+template <class Kernel, bool kPeriodic, bool kWithW>
+class PairTablePass final : public Pass {
+ public:
+  PairTablePass(Kernel kernel, Periodicity periodicity, PairTable& table)
+      : kernel_(kernel), periodicity_(periodicity), table_(table) {}
+  std::string_view name() const override { return kWithW ? "pair_kernel_values_and_gradients" : "pair_kernel_gradients"; }
+  void run(ParticleStore& s, const NeighbourList& list) override {
+    const std::size_t pairs = list.pair_count();
+    table_.dx.resize(pairs);
+    table_.dy.resize(pairs);
+    table_.grad_factor.resize(pairs);
+    if constexpr (kWithW) table_.W.resize(pairs);
+    parallel_for_particles(s.size(), [&](std::size_t i) {
+      const std::size_t end = list.offsets[i + 1];
+      for (std::size_t k = list.offsets[i]; k < end; ++k) {
+        const std::uint32_t j = list.indices[k];
+        if (j < i) continue;
+        double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+        if constexpr (kPeriodic) {
+          if (periodicity_.lx > 0.0) dx = minimum_image(dx, periodicity_.lx);
+          if (periodicity_.ly > 0.0) dy = minimum_image(dy, periodicity_.ly);
+        }
+        const double r = std::sqrt(dx * dx + dy * dy), h = 0.5 * (s.h[i] + s.h[j]);
+        table_.dx[k] = dx;
+        table_.dy[k] = dy;
+        table_.grad_factor[k] = kernel_.grad_factor(r, h);
+        if constexpr (kWithW) table_.W[k] = kernel_.W(r, h);
+      }
+    });
+    parallel_for_particles(s.size(), [&](std::size_t i) {
+      const auto own = list.of(i);
+      for (std::size_t k = 0; k < own.size() && own[k] < i; ++k) {
+        const std::uint32_t j = own[k];
+        const auto theirs = list.of(j);
+        const auto at = std::lower_bound(theirs.begin(), theirs.end(), static_cast<std::uint32_t>(i));
+        const std::size_t mine = list.offsets[i] + k, mirror = list.offsets[j] + static_cast<std::size_t>(at - theirs.begin());
+        table_.dx[mine] = -table_.dx[mirror];
+        table_.dy[mine] = -table_.dy[mirror];
+        table_.grad_factor[mine] = table_.grad_factor[mirror];
+        if constexpr (kWithW) table_.W[mine] = table_.W[mirror];
+      }
+    });
+  }
+
+ private:
+  Kernel kernel_;
+  Periodicity periodicity_;
+  PairTable& table_;
+};
+
+}  // namespace sph
