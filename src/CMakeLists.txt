@@ -22,6 +22,7 @@ add_library(sph2d
   sph/diagnostics/dam_break.cpp
   sph/runner/run.cpp
   sph/runner/probes.cpp
+  sph/runner/report.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp

@@ -4,6 +4,7 @@
 //   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--quiet]
 //   sph scenes
 //   sph init SCENE > my_case.yaml
+//   sph compare RUN_DIR... [--picture pressure_t0.400.png --out side_by_side.png]
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -16,6 +17,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/scene/builtin_scenes.hpp"
 
@@ -100,12 +102,28 @@ int main(int argc, char** argv) {
   CLI::App* init_cmd = app.add_subcommand("init", "print a built-in scene as a YAML file to start from");
   init_cmd->add_option("scene", init_scene, "built-in scene name")->required();
 
+  std::vector<std::filesystem::path> compare_runs;
+  std::string compare_picture;
+  std::filesystem::path compare_out = "comparison.png";
+  CLI::App* compare_cmd = app.add_subcommand("compare", "tabulate finished runs (Markdown) and lay their pictures side by side");
+  compare_cmd->add_option("runs", compare_runs, "run output directories")->required()->check(CLI::ExistingDirectory);
+  compare_cmd->add_option("--picture", compare_picture, "a picture every run wrote, e.g. pressure_t0.400.png");
+  compare_cmd->add_option("--out", compare_out, "where the side-by-side picture goes");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run_cmd) return run(scene, out, threads, sets, quiet);
     if (*scenes_cmd) {
       for (const sph::BuiltinScene& s : sph::builtin_scenes())
         std::printf("%-14s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
+      return 0;
+    }
+    if (*compare_cmd) {
+      std::fputs(sph::comparison_table(compare_runs).c_str(), stdout);
+      if (!compare_picture.empty()) {
+        sph::compose_pictures(compare_runs, compare_picture, compare_out);
+        std::fprintf(stderr, "sph: wrote %s\n", compare_out.c_str());
+      }
       return 0;
     }
     if (*init_cmd) {

@@ -5,6 +5,7 @@
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -182,6 +183,27 @@ void write_png(const std::filesystem::path& path, const RgbImage& image) {
   if (!png || png->GetNumberOfValues() == 0) throw std::runtime_error("sph::io: VTK failed to encode '" + path.string() + "'");
   write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)),
                                            static_cast<std::size_t>(png->GetNumberOfValues())));
+}
+
+RgbImage read_png(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("sph::io: no picture '" + path.string() + "'");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  int dims[3] = {0, 0, 0};
+  data->GetDimensions(dims);
+  const int components = data->GetNumberOfScalarComponents();
+  if (dims[0] < 1 || dims[1] < 1 || components < 3 || data->GetScalarType() != VTK_UNSIGNED_CHAR)
+    throw std::runtime_error("sph::io: '" + path.string() + "' is not an 8-bit RGB(A) PNG");
+  RgbImage image{dims[0], dims[1], std::vector<std::uint8_t>(3 * static_cast<std::size_t>(dims[0]) * dims[1])};
+  const auto* src = static_cast<const std::uint8_t*>(data->GetScalarPointer());
+  for (int row = 0; row < image.height; ++row)  // VTK's rows run bottom-up
+    for (int col = 0; col < image.width; ++col) {
+      const std::uint8_t* px = src + (static_cast<std::size_t>(image.height - 1 - row) * image.width + col) * components;
+      image.set(col, row, {px[0], px[1], px[2]});
+    }
+  return image;
 }
 
 }  // namespace sph::io

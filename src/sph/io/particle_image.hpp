@@ -73,5 +73,7 @@ RgbImage side_by_side(std::span<const RgbImage> images, int gap = 8);
 
 // Writes a PNG (atomically; std::runtime_error naming the path and the OS reason).
 void write_png(const std::filesystem::path& path, const RgbImage& image);
+// Reads an 8-bit RGB or RGBA PNG (alpha dropped), e.g. to lay pictures of several runs side by side.
+RgbImage read_png(const std::filesystem::path& path);
 
 }  // namespace sph::io

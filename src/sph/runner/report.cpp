@@ -1,0 +1,67 @@
+#include "sph/runner/report.hpp"
+
+#include <json/reader.h>
+#include <json/value.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "sph/io/particle_image.hpp"
+
+namespace sph {
+
+namespace {
+
+Json::Value read_summary(const std::filesystem::path& run) {
+  const std::filesystem::path file = run / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string() + " (not a finished run?)");
+  Json::Value summary;
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  if (!Json::parseFromStream(builder, in, &summary, &errors))
+    throw std::runtime_error(file.string() + ": not valid JSON: " + errors);
+  return summary;
+}
+
+std::string number(const Json::Value& v, const char* format) {
+  if (!v.isNumeric()) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v.asDouble());
+  return buffer;
+}
+
+}  // namespace
+
+std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
+  std::ostringstream table;
+  table << "| run | kernel | integrator | fluid | stable | max density error | min pair distance / dp "
+           "| wall penetrations | energy change | front RMS / L | front RMS after delay / L (delay) | height RMS "
+           "| particle-steps/s |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& run : runs) {
+    const Json::Value s = read_summary(run);
+    const Json::Value& st = s["stability"];
+    const Json::Value& v = s["validation"];
+    table << "| " << run.filename().string() << " | " << s["kernel"].asString() << " | " << s["integrator"].asString()
+          << " | " << s["fluid_particles"].asUInt64() << " | "
+          << (s["stable"].asBool() ? "yes" : "no: " + s["diagnosis"].asString()) << " | "
+          << number(st["max_density_error"], "%.4f") << " | " << number(st["min_pair_distance_over_dp"], "%.3f") << " | "
+          << st["max_wall_penetrations"].asUInt64() << " | " << number(st["energy_change_over_initial_potential"], "%+.3f")
+          << " | " << number(v["front_vs_T"]["rms"], "%.3f") << " | " << number(v["front_vs_T_best_delay"]["rms"], "%.3f")
+          << " (" << number(v["front_vs_T_best_delay"]["delay"], "%.3f") << ") | "
+          << number(v["height_vs_tau"]["rms"], "%.3f") << " | " << number(s["particle_steps_per_second"], "%.3g") << " |\n";
+  }
+  return table.str();
+}
+
+void compose_pictures(const std::vector<std::filesystem::path>& runs, const std::string& name,
+                      const std::filesystem::path& out) {
+  std::vector<io::RgbImage> images;
+  for (const auto& run : runs) images.push_back(io::read_png(run / name));
+  io::write_png(out, io::side_by_side(images, 16));
+}
+
+}  // namespace sph
