@@ -8,6 +8,7 @@ add_library(sph2d
   sph/neighbours/brute_force.cpp
   sph/neighbours/linked_cells.cpp
   sph/neighbours/quadtree.cpp
+  sph/neighbours/periodic_search.cpp
   sph/time/integrators.cpp
   sph/time/time_step.cpp
   sph/solver/solver.cpp

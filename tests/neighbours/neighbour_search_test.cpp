@@ -14,6 +14,7 @@
 #include "sph/neighbours/brute_force.hpp"
 #include "sph/neighbours/gathered_particles.hpp"
 #include "sph/neighbours/linked_cells.hpp"
+#include "sph/neighbours/periodic_search.hpp"
 #include "sph/neighbours/quadtree.hpp"
 
 // Every heap allocation of this test program is counted, to check that a rebuild makes none.
@@ -289,6 +290,50 @@ TYPED_TEST(NeighbourBackendTest, RebuildAllocatesNothing) {
 
 // The four-at-a-time inner loop keeps bitwise the pairs of the scalar within_support, including
 // pairs a rounding error from the cutoff.
+// Periodic axes: every backend, wrapped, finds the minimum-image pairs of a direct O(N^2) search,
+// and all wrapped backends agree bitwise.
+std::vector<std::vector<std::uint32_t>> minimum_image_pairs(const Cloud& c, double support, double lx, double ly) {
+  std::vector<std::vector<std::uint32_t>> lists(c.x.size());
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (std::size_t j = 0; j < c.x.size(); ++j) {
+      double dx = c.x[i] - c.x[j], dy = c.y[i] - c.y[j];
+      if (lx > 0) dx -= lx * std::nearbyint(dx / lx);
+      if (ly > 0) dy -= ly * std::nearbyint(dy / ly);
+      if (i != j && within_support(dx, dy, c.h[i], c.h[j], support)) lists[i].push_back(static_cast<std::uint32_t>(j));
+    }
+  return lists;
+}
+
+TYPED_TEST(NeighbourBackendTest, PeriodicAxesFindMinimumImagePairs) {
+  for (const auto& [lx, ly] : {std::pair{1.0, 0.0}, std::pair{0.0, 1.0}, std::pair{1.0, 1.0}}) {
+    Cloud c = random_cloud(1500, 1.0, 0.02, 13);
+    for (std::size_t k = 0; k < 40; ++k) {  // crowd the corners and edges
+      c.add(0.001 * static_cast<double>(k), 0.999 - 0.001 * static_cast<double>(k), 0.02);
+      c.add(0.9995, 0.02 * static_cast<double>(k) / 40.0, 0.01);
+    }
+    PeriodicSearch wrapped(std::make_unique<TypeParam>(), PeriodicBox{0.0, lx, 0.0, ly});
+    PeriodicSearch reference(std::make_unique<BruteForceSearch>(), PeriodicBox{0.0, lx, 0.0, ly});
+    NeighbourList got, expected;
+    wrapped.build(c.input(2.0), got);
+    reference.build(c.input(2.0), expected);
+    EXPECT_EQ(got.offsets, expected.offsets);
+    EXPECT_EQ(got.indices, expected.indices);
+    const auto direct = minimum_image_pairs(c, 2.0, lx, ly);
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+      const auto list = got.of(i);
+      ASSERT_EQ(std::vector<std::uint32_t>(list.begin(), list.end()), direct[i]) << "particle " << i << ", lx " << lx;
+    }
+    EXPECT_EQ(wrapped.search_order().size(), c.x.size());  // the particles only, no images
+  }
+}
+
+TEST(PeriodicSearch, RefusesAPeriodShorterThanTwoCutoffs) {
+  Cloud c = lattice(4, 4, 0.1, 0.13);
+  PeriodicSearch search(std::make_unique<LinkedCellSearch>(), PeriodicBox{0.0, 0.4, 0.0, 0.0});
+  NeighbourList list;
+  EXPECT_THROW(search.build(c.input(2.0), list), std::invalid_argument);
+}
+
 TEST(FindNeighboursInRun, MatchesWithinSupport) {
   Cloud c = random_cloud(600, 1.0, 0.0, 12);
   std::mt19937 rng(1);

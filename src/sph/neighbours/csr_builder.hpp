@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
+#include "sph/particles/parallel.hpp"
 
 namespace sph {
 
@@ -65,7 +66,7 @@ class CsrBuilder {
     // build, so its buffer stops growing once it has held its share.
     const std::size_t chunk = std::max<std::size_t>(1, items / (64 * max_threads));
 
-#pragma omp parallel
+#pragma omp parallel if (n >= min_particles_for_threads)
     {
       Writer& writer = writers_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static, chunk)
@@ -77,7 +78,7 @@ class CsrBuilder {
     for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + counts_[i];
     out.indices.resize(out.offsets[n]);
 
-#pragma omp parallel for schedule(static, 1)
+#pragma omp parallel for schedule(static, 1) if (n >= min_particles_for_threads)
     for (std::size_t t = 0; t < writers_.size(); ++t) {
       const std::uint32_t* list = writers_[t].buffer_.data();
       for (const std::uint32_t i : writers_[t].closed_) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sph/neighbours/neighbour_search.hpp"
+#include "sph/particles/parallel.hpp"
 
 namespace sph {
 
@@ -23,7 +24,7 @@ struct GatheredParticles {
     x.resize(n);
     y.resize(n);
     h.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
     for (std::size_t k = 0; k < n; ++k) {
       x[k] = in.x[order[k]];
       y[k] = in.y[order[k]];

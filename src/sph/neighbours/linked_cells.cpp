@@ -1,4 +1,5 @@
 #include "sph/neighbours/linked_cells.hpp"
+#include "sph/particles/parallel.hpp"
 
 #include <algorithm>
 
@@ -8,7 +9,7 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
   validate_search_input(in);
   const std::size_t n = in.x.size();
   double h_max = 0.0;
-#pragma omp parallel for reduction(max : h_max)
+#pragma omp parallel for reduction(max : h_max) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) h_max = std::max(h_max, in.h[i]);
   // Every pair cutoff support * (h_i + h_j) / 2 is at most support * h_max.
   grid_.build(in.x, in.y, n == 0 ? 1.0 : in.support * h_max);

@@ -7,6 +7,7 @@
 #include "sph/neighbours/brute_force.hpp"
 #include "sph/neighbours/linked_cells.hpp"
 #include "sph/neighbours/quadtree.hpp"
+#include "sph/particles/parallel.hpp"
 
 namespace sph {
 
@@ -45,7 +46,7 @@ void validate_search_input(const SearchInput& in) {
   if (n > 0xFFFFFFFFu) throw std::invalid_argument("neighbour search: more than 2^32 particles");
   // One pass; only on failure do we look for the first offender, so the check costs one sweep.
   bool ok = true;
-#pragma omp parallel for reduction(&& : ok)
+#pragma omp parallel for reduction(&& : ok) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i)
     ok = ok && std::isfinite(in.x[i]) && std::isfinite(in.y[i]) && in.h[i] > 0.0 && std::isfinite(in.h[i]);
   if (ok) return;

@@ -1,4 +1,5 @@
 #include "sph/neighbours/quadtree.hpp"
+#include "sph/particles/parallel.hpp"
 
 #include <omp.h>
 
@@ -31,7 +32,7 @@ void QuadtreeSearch::compute_keys(const SearchInput& in) {
   const std::size_t n = in.x.size();
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min, y_min = x_min, y_max = -x_min;
   double h_min = x_min;
-#pragma omp parallel for reduction(min : x_min, y_min, h_min) reduction(max : x_max, y_max)
+#pragma omp parallel for reduction(min : x_min, y_min, h_min) reduction(max : x_max, y_max) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     h_min = std::min(h_min, in.h[i]);
     x_min = std::min(x_min, in.x[i]);
@@ -56,7 +57,7 @@ void QuadtreeSearch::compute_keys(const SearchInput& in) {
   const int bucket_shift = 64 - 2 * top_levels_;
   key_.resize(n);
   bucket_of_.resize(n);
-#pragma omp parallel for
+#pragma omp parallel for if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     key_[i] = spread_bits(quantise(in.x[i] - x_min)) | spread_bits(quantise(in.y[i] - y_min)) << 1;
     bucket_of_[i] = top_levels_ == 0 ? 0u : static_cast<std::uint32_t>(key_[i] >> bucket_shift);
@@ -111,7 +112,7 @@ void QuadtreeSearch::split(std::uint32_t index, int level, std::uint64_t prefix)
 }
 
 void QuadtreeSearch::fit_boxes() {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (order_.size() >= min_particles_for_threads)
   for (std::size_t l = 0; l < leaves_.size(); ++l) {
     Node& leaf = nodes_[leaves_[l]];
     leaf.x_min = leaf.y_min = std::numeric_limits<double>::infinity();
@@ -184,7 +185,7 @@ void QuadtreeSearch::build(const SearchInput& in, NeighbourList& out) {
     nodes_.emplace_back().end = static_cast<std::uint32_t>(n);
     split(0, 0, 0);
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
   for (std::size_t l = 0; l < leaves_.size(); ++l)
     std::sort(order_.begin() + nodes_[leaves_[l]].begin, order_.begin() + nodes_[leaves_[l]].end);
   particles_.gather(in, order_);

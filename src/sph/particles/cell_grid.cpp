@@ -1,4 +1,5 @@
 #include "sph/particles/cell_grid.hpp"
+#include "sph/particles/parallel.hpp"
 
 #include <omp.h>
 
@@ -58,7 +59,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
   const std::size_t n = x.size();
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = -x_min;
-#pragma omp parallel for reduction(min : x_min, y_min) reduction(max : x_max, y_max)
+#pragma omp parallel for reduction(min : x_min, y_min) reduction(max : x_max, y_max) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     x_min = std::min(x_min, x[i]);
     x_max = std::max(x_max, x[i]);
@@ -94,7 +95,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
   const double inv_cell = 1.0 / cell;
   const std::size_t cells = nx_ * ny_;
   cell_of_.resize(n);
-#pragma omp parallel for
+#pragma omp parallel for if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     const auto cx = std::min(static_cast<std::size_t>((x[i] - x0_) * inv_cell), nx_ - 1);
     const auto cy = std::min(static_cast<std::size_t>((y[i] - y0_) * inv_cell), ny_ - 1);

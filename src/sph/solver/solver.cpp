@@ -5,6 +5,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "sph/neighbours/periodic_search.hpp"
 #include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
 #include "sph/physics/pair_table.hpp"
@@ -59,6 +60,16 @@ std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const Solver
   return passes;
 }
 
+// The chosen backend, wrapped for the periodic axes if there are any.
+std::unique_ptr<NeighbourSearch> make_search(const SolverOptions& o) {
+  std::unique_ptr<NeighbourSearch> search = make_neighbour_search(o.neighbour_backend);
+  const Domain& d = o.domain;
+  if (!d.periodic_x && !d.periodic_y) return search;
+  return std::make_unique<PeriodicSearch>(
+      std::move(search), PeriodicBox{d.x_min, d.periodic_x ? d.x_max - d.x_min : 0.0, d.y_min,
+                                     d.periodic_y ? d.y_max - d.y_min : 0.0});
+}
+
 }  // namespace
 
 DensityForm parse_density_form(std::string_view name) {
@@ -73,7 +84,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
     : store_(store),
       options_(std::move(options)),
       support_(kernel_support(options_.kernel)),
-      search_(make_neighbour_search(options_.neighbour_backend)),
+      search_(make_search(options_)),
       integrator_(make_integrator(options_.integrator,
                                   {options_.density == DensityForm::continuity, options_.eos.rho0})) {
   integrator_->enable_fields(store_);
@@ -122,6 +133,9 @@ StepReport Solver::step(double max_dt) {
   integrator_->predict(store_, report.dt);
   move_walls(time_, t_eval);
   wrap_periodic();
+  // Re-sort the store into cell order, so that neighbours are near in memory and the pair loops
+  // walk it forwards. The cell order, not a backend's own search order, keeps runs with
+  // different backends bitwise identical.
   if (options_.sort_interval > 0 && steps_ % static_cast<std::size_t>(options_.sort_interval) == 0) {
     const double h_max = *std::max_element(store_.h.begin(), store_.h.end());
     sort_by_cell(store_, support_ * h_max, sort_grid_);
@@ -197,7 +211,7 @@ void Solver::check_state() const {
   const std::size_t n = s.size();
   const Domain& d = options_.domain;
   bool ok = true;
-#pragma omp parallel for reduction(&& : ok)
+#pragma omp parallel for reduction(&& : ok) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) &&
                         std::isfinite(s.vy[i]) && std::isfinite(s.rho[i]) && s.rho[i] > 0.0;

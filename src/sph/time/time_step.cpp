@@ -1,3 +1,4 @@
+#include "sph/particles/parallel.hpp"
 #include "sph/time/time_step.hpp"
 
 #include <algorithm>
@@ -22,7 +23,7 @@ TimeStepChoice choose_time_step(const ParticleStore& s, const TimeStepOptions& o
   const std::size_t n = s.size();
   const bool has_acceleration = s.enabled(OptionalField::acceleration);
   double acoustic = inf, force2 = inf, h_min = inf;
-#pragma omp parallel for reduction(min : acoustic, force2, h_min)
+#pragma omp parallel for reduction(min : acoustic, force2, h_min) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = std::hypot(s.vx[i], s.vy[i]);
     acoustic = std::min(acoustic, s.h[i] / (eos.sound_speed(s.rho[i]) + speed));
