@@ -16,6 +16,9 @@
 namespace sph {
 
 enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, outlet = 2 };
+inline std::string_view to_string(ParticleKind kind) {
+  return kind == ParticleKind::fluid ? "fluid" : kind == ParticleKind::wall ? "wall" : "outlet";
+}
 
 // Optional fields; each one a member of ParticleStore below.
 enum class OptionalField : std::uint8_t {

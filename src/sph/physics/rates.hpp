@@ -5,8 +5,11 @@
 //      eps^ab = sum V_j v_ji^b dW/dx^a + sum V_j v_ji^a dW/dx^b - 2/3 (sum V_j v_ji . grad W) delta^ab
 //    The 2/3 is the paper's and is right for plane flow of a real (3D) fluid under Stokes'
 //    hypothesis; it is not the 2/d of a strictly 2D fluid.
-// Wall particles get both: their density follows continuity (dynamic boundaries, Crespo) and their
-// strain rate carries the wall's shear into the viscous force.
+// Wall and outlet particles get both, from their fluid neighbours only (as DualSPHysics's
+// boundary-fluid interaction): their density follows continuity (dynamic boundaries, Crespo) and
+// their strain rate carries the wall's shear into the viscous force. Two boundary particles never
+// move relative to each other, and an outflow layer's velocity is a condition for the fluid, not
+// motion: counting their pairs would compress the boundary without end.
 
 #include <vector>
 
@@ -31,9 +34,11 @@ class RatesPass final : public Pass {
       parallel_for_particles(s.size(), [&](std::size_t i) { volume_[i] = s.m[i] / s.rho[i]; });
     }
     parallel_for_particles(s.size(), [&](std::size_t i) {
+      const bool boundary = s.kind[i] != ParticleKind::fluid;
       const double vxi = s.vx[i], vyi = s.vy[i];
       double drho = 0.0, sxx = 0.0, sxy = 0.0, syx = 0.0, syy = 0.0;  // s_ab = sum V_j v_ji^b dW/dx^a
       for_each_pair(table_, list, i, [&](const PairTerm& g) {
+        if (boundary && s.kind[g.j] != ParticleKind::fluid) return;
         const double gx = g.F * g.dx, gy = g.F * g.dy;  // grad_i W_ij
         const double vjx = s.vx[g.j] - vxi, vjy = s.vy[g.j] - vyi;
         if constexpr (kContinuity) drho -= s.m[g.j] * (vjx * gx + vjy * gy);

@@ -45,8 +45,162 @@ walls:
 analysis: dam_break
 )";
 
+// The paper's second scene: a flat tank drained through a hole in its bottom, with a plate over
+// the hole (the intake of a fuel tank). The paper gives no dimensions; these are a laboratory tank
+// of 0.6 m x 0.4 m water (15000 fluid particles, as the paper's run), a 4 cm drain, and a 12 cm
+// plate 3.2 cm above it. Outflow at a constant V through the drain (the paper's outflow layer).
+constexpr std::string_view tank_drain_yaml = R"(# Tank draining past a plate over its drain.
+name: tank_drain
+description: Flat tank drained at a constant velocity through a bottom hole under a plate (the paper's Fig. 4 scene).
+parameters:
+  W: 0.6                   # tank width [m]
+  H: 0.4                   # water depth [m]
+  resolution: 150          # particles across the width: 150 x 100 = 15000
+  dp: W/resolution
+  tank_height: 0.6
+  hole: 0.04               # drain width [m]
+  plate_width: 0.12
+  plate_gap: 8*dp          # height of the plate's underside above the bottom (3.2 cm)
+  plate_thickness: 2*dp
+  V: 1.0                   # outflow velocity through the drain [m/s]
+  g: 9.81
+dp: dp
+h_over_dp: auto
+kernel: gaussian
+integrator: verlet
+density: continuity
+neighbour_search: linked_cells
+c0: 20*sqrt(g*H)
+viscosity: 1.0e-3
+artificial_viscosity: 0
+gravity: [0, -g]
+end_time: 1.5
+output_interval: 0.01
+pictures: [0.1, 0.3, 0.6, 0.9, 1.2, 1.5]
+picture_field: pressure
+fluid:
+  - rectangle: [0, 0, W, H]
+    except:
+      - rectangle: [W/2 - plate_width/2, plate_gap, W/2 + plate_width/2, plate_gap + plate_thickness]
+walls:
+  # the bottom, drawn left to right (walls lie on the right of the direction: below), with the hole
+  - segment: [[0, 0], [W/2 - hole/2, 0]]
+  - segment: [[W/2 + hole/2, 0], [W, 0]]
+  # the sides, drawn so that the wall is outside
+  - segment: [[W, 0], [W, tank_height]]
+  - segment: [[0, tank_height], [0, 0]]
+  - name: plate
+    plate: [W/2 - plate_width/2, plate_gap, W/2 + plate_width/2, plate_gap + plate_thickness]
+    layers: 1
+outlets:
+  - name: drain
+    rectangle: [W/2 - hole/2, -2*dp, W/2 + hole/2, 0]
+    velocity: [0, -V]
+domain:
+  box: [-3*dp, -0.2, W + 3*dp, 2*tank_height]
+  escaped: remove          # what falls through the drain below the outflow layer is gone
+)";
+
+// Taylor-Green vortex in the periodic unit box at Re = U L / nu = 100 (issue 4's benchmark).
+constexpr std::string_view taylor_green_yaml = R"(# Taylor-Green vortex: decay of the largest speed as U exp(-8 pi^2 t / Re).
+name: taylor_green
+description: Taylor-Green vortex in a periodic unit box, Re = 100.
+parameters:
+  U: 1.0
+  L: 1.0
+  Re: 100
+  resolution: 50
+  rho: 1000
+dp: L/resolution
+kernel: gaussian
+integrator: verlet
+rho0: rho
+c0: 10*U
+viscosity: rho*U*L/Re
+gravity: [0, 0]
+end_time: 1.0
+output_interval: 0.02
+pictures: [0, 0.5, 1.0]
+picture_field: vx
+fluid:
+  - rectangle: [0, 0, L, L]
+    velocity: [-U*cos(2*pi*x/L)*sin(2*pi*y/L), U*sin(2*pi*x/L)*cos(2*pi*y/L)]
+    pressure: -rho*U^2/4*(cos(4*pi*x/L) + cos(4*pi*y/L))
+domain:
+  box: [0, 0, L, L]
+  periodic: xy
+analysis:
+  type: taylor_green
+  U: U
+)";
+
+// Water at rest in a tank (issue 4's benchmark; also tests/solver).
+constexpr std::string_view hydrostatic_yaml = R"(# Hydrostatic tank: pressure against rho0 g (H - y), spurious motion over a long time.
+name: hydrostatic
+description: Water at rest in a tank; it should stay at rest.
+parameters:
+  H: 0.4
+  W: 0.2
+  resolution: 20           # particles across the width
+  g: 9.81
+dp: W/resolution
+kernel: gaussian
+integrator: verlet
+c0: 20*sqrt(g*H)
+viscosity: 1.0e-3
+gravity: [0, -g]
+end_time: 2.0
+output_interval: 0.02
+pictures: [2.0]
+fluid:
+  - rectangle: [0, 0, W, H]
+walls:
+  - tank: [0, 0, W, 1.5*H]
+analysis: hydrostatic
+)";
+
+// Start-up of plane Poiseuille flow (Morris, Fox & Zhu 1997): plates 1 mm apart, nu = 1e-6,
+// body force F = 1e-4 m/s^2, steady peak F L^2 / (8 nu) = 1.25e-5 m/s, Re = 0.0125.
+constexpr std::string_view poiseuille_yaml = R"(# Poiseuille flow start-up between two plates, periodic along the flow.
+name: poiseuille
+description: Plane Poiseuille flow from rest, Morris, Fox & Zhu (1997).
+parameters:
+  L: 1.0e-3                # plate distance [m]
+  F: 1.0e-4                # body force [m/s^2]
+  nu: 1.0e-6
+  rho: 1000
+  resolution: 40           # particles across the channel
+  dp: L/resolution
+  length: 24*dp            # periodic length
+dp: dp
+kernel: gaussian
+integrator: verlet
+rho0: rho
+c0: 1.0e-2               # 800 x the peak speed; the time step is viscous-limited anyway
+viscosity: rho*nu
+gravity: [F, 0]
+end_time: 1.0
+output_interval: 0.01
+fluid:
+  - rectangle: [0, 0, length, L]
+    pressure: zero
+walls:
+  - segment: [[0, 0], [length, 0]]
+  - segment: [[length, L], [0, L]]
+domain:
+  box: [0, -4*dp, length, L + 4*dp]
+  periodic: x
+analysis: poiseuille
+)";
+
 const std::vector<BuiltinScene> scenes = {
     {"dam_break", "water column of width L, height 2L collapsing in a 4L tank (Martin & Moyce 1952)", dam_break_yaml},
+    {"tank_drain", "tank drained at constant velocity through a bottom hole under a plate (the paper's Fig. 4)",
+     tank_drain_yaml},
+    {"taylor_green", "Taylor-Green vortex, periodic unit box, Re = 100 (decay against exp(-8 pi^2 t/Re))",
+     taylor_green_yaml},
+    {"hydrostatic", "water at rest in a tank (pressure against rho g (H - y), spurious speeds)", hydrostatic_yaml},
+    {"poiseuille", "plane Poiseuille flow start-up (Morris, Fox & Zhu 1997 series)", poiseuille_yaml},
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 // before the run starts. docs/scenes.md describes the file; parse_scene() is the one path from
 // text to Scene, and build_scene() the one path from Scene to particles.
 
+#include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,7 @@ enum class InitialPressure { hydrostatic, zero, field };
 struct FluidRegion {
   std::string name;  // for messages: "fluid.0"
   Shape shape;
+  std::vector<Shape> except;  // holes: no fluid inside these (a plate or an obstacle in the water)
   Lattice lattice = Lattice::square;
   Expression vx{"0", {}, {"x", "y"}}, vy{"0", {}, {"x", "y"}};  // initial velocity, of x and y
   InitialPressure pressure = InitialPressure::hydrostatic;
@@ -54,10 +56,14 @@ struct Wall {
   std::optional<std::pair<Expression, Expression>> velocity;
 };
 
-// A region where fluid particles leave the domain (a drain): they are removed and counted.
+// A region where fluid particles leave the domain (a drain): they are removed and counted. With a
+// velocity it is also an outflow layer (the paper's drain): the region is filled with fixed
+// particles that carry that velocity, obey continuity and the EOS like walls, and so draw the
+// fluid out at the prescribed rate.
 struct Outlet {
   std::string name;
   Rectangle region;
+  std::optional<std::array<double, 2>> velocity;
 };
 
 struct OutputOptions {
@@ -98,6 +104,10 @@ struct Scene {
   OutputOptions output;
   Analysis analysis;
 };
+
+// Whether p is inside the region (its shape, outside its holes), and the region's lattice points.
+bool region_contains(const FluidRegion& region, Point p);
+std::vector<Point> fill_region(const FluidRegion& region, double dp);
 
 // Parses and checks a scene. `source_name` is used in messages ("dam_break.yaml"). Each override
 // is "key=value" (--set): key a top-level key, a dotted path into the document ("walls.0.layers"),

@@ -22,6 +22,17 @@ std::vector<Point> wall_points(const Wall& w, double dp) {
 
 }  // namespace
 
+bool region_contains(const FluidRegion& region, Point p) {
+  return contains(region.shape, p) &&
+         std::none_of(region.except.begin(), region.except.end(), [&](const Shape& hole) { return contains(hole, p); });
+}
+
+std::vector<Point> fill_region(const FluidRegion& region, double dp) {
+  std::vector<Point> points = fill_shape(region.shape, dp, region.lattice);
+  std::erase_if(points, [&](Point p) { return !region_contains(region, p); });
+  return points;
+}
+
 BuiltScene build_scene(const Scene& scene) {
   BuiltScene built{ParticleStore{}, scene.solver};
   const SolverOptions& o = scene.solver;
@@ -37,7 +48,7 @@ BuiltScene build_scene(const Scene& scene) {
   for (const FluidRegion& f : scene.fluids) {
     // A particle carries the fluid of its lattice cell at the reference density.
     const double mass = o.eos.rho0 * lattice_cell_area(dp, f.lattice);
-    for (const Point& p : fill_shape(f.shape, dp, f.lattice)) {
+    for (const Point& p : fill_region(f, dp)) {
       double pressure = 0.0;
       if (f.pressure == InitialPressure::hydrostatic) pressure = hydrostatic(p, f.surface_y);
       if (f.pressure == InitialPressure::field) pressure = (*f.pressure_field)({p.x, p.y});
@@ -66,7 +77,13 @@ BuiltScene build_scene(const Scene& scene) {
           {first_id, particles.size(), [law](double t) { return std::array<double, 2>{law.first({t}), law.second({t})}; }});
     }
   }
-  for (const Outlet& outlet : scene.outlets) built.solver.outlets.push_back(outlet.region);
+  for (const Outlet& outlet : scene.outlets) {
+    built.solver.outlets.push_back(outlet.region);
+    if (!outlet.velocity) continue;
+    const auto [vx, vy] = *outlet.velocity;
+    for (const Point& p : fill_rectangle(outlet.region, dp))
+      particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.rho0, 0.0, wall_mass, h, ParticleKind::outlet, 0});
+  }
 
   built.particles.add(particles);  // ids follow the order above, from 0
   return built;

@@ -143,6 +143,10 @@ FluidRegion read_fluid(const SceneSection& f) {
   FluidRegion region;
   region.name = f.has("name") ? f.word("name", "") : f.path();
   region.shape = read_shape(f);
+  for (const SceneSection& hole : f.sections("except")) {
+    region.except.push_back(read_shape(hole));
+    hole.finish();
+  }
   region.lattice = f.choice("lattice", {"square", "hexagonal"}, "square") == "square" ? Lattice::square : Lattice::hexagonal;
   std::tie(region.vx, region.vy) = f.expression_pair("velocity", {"x", "y"}, "0");
   // pressure: hydrostatic (below a free surface at `surface`, default the region's top), zero, or
@@ -301,8 +305,15 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   if (scene.fluids.empty()) top.fail("fluid", "a scene needs at least one fluid region");
   for (const SceneSection& w : top.sections("walls")) scene.walls.push_back(read_wall(w, scene.dp));
   for (const SceneSection& r : top.sections("outlets")) {
-    scene.outlets.push_back({r.has("name") ? r.word("name", "") : r.path(), read_rectangle(r, "rectangle")});
+    Outlet outlet{r.has("name") ? r.word("name", "") : r.path(), read_rectangle(r, "rectangle"), std::nullopt};
+    if (r.has("velocity")) {
+      const std::vector<double> v = r.numbers("velocity", 2);
+      outlet.velocity = std::array<double, 2>{v[0], v[1]};
+      require(outlet.region.width() >= scene.dp && outlet.region.height() >= scene.dp, r, "rectangle",
+              "an outflow layer must be at least dp thick to hold particles");
+    }
     r.finish();
+    scene.outlets.push_back(outlet);
   }
 
   // Regions: each must hold particles, none may overlap another, sit inside a wall, or leave a tank.
@@ -310,14 +321,24 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   for (std::size_t k = 0; k < scene.fluids.size(); ++k) {
     const FluidRegion& f = scene.fluids[k];
     const SceneSection& section = fluid_items[k];
-    if (fill_shape(f.shape, scene.dp, f.lattice).empty())
+    const std::vector<Point> points = fill_region(f, scene.dp);
+    if (points.empty())
       section.fail(std::string(shape_name(f.shape)), f.name + " is empty: it holds no particle at spacing dp");
-    for (std::size_t j = 0; j < k; ++j)
-      if (shapes_overlap(f.shape, scene.fluids[j].shape, scene.dp))
-        section.fail(std::string(shape_name(f.shape)), f.name + " overlaps " + scene.fluids[j].name);
+    // Discrete checks, on the particles the regions would get.
+    for (std::size_t j = 0; j < k; ++j) {
+      const FluidRegion& other = scene.fluids[j];
+      const auto inside_other = [&](Point p) { return region_contains(other, p); };
+      const auto inside_this = [&](Point p) { return region_contains(f, p); };
+      const std::vector<Point> other_points = fill_region(other, scene.dp);
+      if (std::any_of(points.begin(), points.end(), inside_other) ||
+          std::any_of(other_points.begin(), other_points.end(), inside_this))
+        section.fail(std::string(shape_name(f.shape)), f.name + " overlaps " + other.name);
+    }
     for (const Wall& w : scene.walls) {
-      if (const auto solid = wall_solid(w, scene.dp); solid && shapes_overlap(f.shape, *solid, scene.dp))
-        section.fail(std::string(shape_name(f.shape)), f.name + " lies (partly) inside the wall " + w.name);
+      if (const auto solid = wall_solid(w, scene.dp);
+          solid && std::any_of(points.begin(), points.end(), [&](Point p) { return contains(*solid, p); }))
+        section.fail(std::string(shape_name(f.shape)), f.name + " lies (partly) inside the wall " + w.name +
+                                                           " (cut the wall out with `except`)");
       if (const auto* tank = std::get_if<TankWalls>(&w.shape); tank && !inside_box(tank->interior, bounding_box(f.shape)))
         section.fail(std::string(shape_name(f.shape)), f.name + " does not fit inside the tank " + w.name +
                                                            " (the region is larger than the tank)");

@@ -223,7 +223,7 @@ void Solver::check_state() const {
     std::ostringstream os;
     os.precision(6);
     os << "at t = " << time_ << " s (step " << steps_ << "): particle id " << s.id[i] << " ("
-       << (s.kind[i] == ParticleKind::fluid ? "fluid" : "wall") << ") at (" << s.x[i] << ", " << s.y[i] << ")";
+       << to_string(s.kind[i]) << ") at (" << s.x[i] << ", " << s.y[i] << ")";
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
         !std::isfinite(s.rho[i])) {
       os << " has a non-finite value: v = (" << s.vx[i] << ", " << s.vy[i] << "), rho = " << s.rho[i];
