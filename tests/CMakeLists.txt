@@ -4,7 +4,9 @@ include(GoogleTest)
 function(sph_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sph2d sph_warnings GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # ctest runs cases side by side: threads that sleep at barriers instead of spinning keep an
+  # oversubscribed machine from slowing OpenMP teams by orders of magnitude.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 sph_test(particles_test particles/particle_store_test.cpp)

@@ -3,10 +3,12 @@
 #include "sph/solver/solver.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
 
+#include "sph/scene/builtin_scenes.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace sph {
@@ -129,6 +131,23 @@ TEST(Solver, LinkedCellsAndQuadtreeGiveBitwiseTheSameRun) {
   }
   EXPECT_EQ(solver_a.time(), solver_b.time());
   EXPECT_TRUE(sa.x == sb.x && sa.y == sb.y && sa.vx == sb.vx && sa.vy == sb.vy && sa.rho == sb.rho);
+}
+
+// Every pass gathers into particle i only, in list order: the run does not depend on the number
+// of threads, bit for bit. (The dam break has 5138 particles, above the threshold for a team.)
+TEST(Solver, SameRunOnOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break",
+                              {"viscosity=1e-3", "artificial_viscosity=0.01"});
+    BuiltScene built = build_scene(scene);
+    Solver solver(built.particles, built.solver);
+    for (int k = 0; k < 60; ++k) solver.step();
+    return built.particles;
+  };
+  const ParticleStore one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_TRUE(one.x == two.x && one.y == two.y && one.vx == two.vx && one.vy == two.vy && one.rho == two.rho);
 }
 
 TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
