@@ -6,3 +6,4 @@ endfunction()
 
 sph_benchmark(neighbours_bench neighbours_bench.cpp)
 sph_benchmark(kernels_bench kernels_bench.cpp)
+sph_benchmark(solver_bench solver_bench.cpp)
