@@ -2,9 +2,11 @@
 # The long validation runs (hours on 2 cores), two at a time on one thread each:
 #   - the paper's Fig. 3 study at 3200 fluid particles: cubic + leapfrog, Gaussian + leapfrog,
 #     Gaussian + Verlet, to t = 1 s;
-#   - the dam break at 4x and 16x the particles (12800, 51200) against Martin & Moyce, to t = 0.5 s;
+#   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to
+#     t = 0.3 s: the whole front table (T <= 3.33) and the height table to tau = 2.5;
 #   - the analytic benchmarks (Taylor-Green, hydrostatic, Poiseuille) at two resolutions.
 # Then tabulates them (sph compare) into out/validation/*.md and plots the dam breaks.
+# A run whose summary.json exists is kept (delete its folder to redo it).
 #   scripts/validate.sh [OUT=out/validation]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,12 +15,14 @@ sph=$(pwd)/build/apps/sph/sph
 [ -x "$sph" ] || { scripts/install-deps.sh; cmake -S . -B build -DCMAKE_BUILD_TYPE=Release; cmake --build build -j "$(nproc)"; }
 mkdir -p "$out"
 
+# The longest first, so that the other slot works through the rest meanwhile.
 runs=(
+  "dam_break_51200 dam_break --set resolution=160 --set end_time=0.3 --set output_interval=0.005"
   "fig3_cubic_leapfrog dam_break --set kernel=cubic --set integrator=leapfrog"
   "fig3_gaussian_leapfrog dam_break --set kernel=gaussian --set integrator=leapfrog"
   "fig3_gaussian_verlet dam_break --set kernel=gaussian --set integrator=verlet"
-  "dam_break_12800 dam_break --set resolution=80 --set end_time=0.5 --set output_interval=0.005"
-  "dam_break_51200 dam_break --set resolution=160 --set end_time=0.5 --set output_interval=0.005"
+  "dam_break_3200 dam_break --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_12800 dam_break --set resolution=80 --set end_time=0.3 --set output_interval=0.005"
   "taylor_green_50 taylor_green --set resolution=50"
   "taylor_green_100 taylor_green --set resolution=100"
   "hydrostatic_20 hydrostatic --set resolution=20"
@@ -26,14 +30,15 @@ runs=(
   "poiseuille_20 poiseuille --set resolution=20"
   "poiseuille_40 poiseuille --set resolution=40"
 )
-printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift; '"$sph"' run "$@" --threads 1 --quiet --out '"$out"'/$name > '"$out"'/$name.log 2>&1 || true; echo "done: $name"'
+printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift; [ -f '"$out"'/$name/summary.json ] && exit 0; '"$sph"' run "$@" --threads 1 --quiet --out '"$out"'/$name > '"$out"'/$name.log 2>&1 || true; echo "done: $name"'
 
 (
   cd "$out"
   fig3="fig3_cubic_leapfrog fig3_gaussian_leapfrog fig3_gaussian_verlet"
   "$sph" compare $fig3 --picture pressure_t0.400.png --out fig3_t0.4.png > fig3.md
   "$sph" compare $fig3 --picture pressure_t0.800.png --out fig3_t0.8.png > /dev/null
-  "$sph" compare fig3_gaussian_verlet dam_break_12800 dam_break_51200 > dam_break_resolution.md
+  "$sph" compare dam_break_3200 dam_break_12800 dam_break_51200 > dam_break_resolution.md
+  "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 poiseuille_20 poiseuille_40 > benchmarks.md
 )
-scripts/plot_dam_break.sh "$out/fig3_gaussian_verlet" "$out/dam_break_12800" "$out/dam_break_51200"
-echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md; the benchmarks' summary.json files in $out/*/"
+scripts/plot_dam_break.sh "$out/dam_break_3200" "$out/dam_break_12800" "$out/dam_break_51200"
+echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/benchmarks.md"
