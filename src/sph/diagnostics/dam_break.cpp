@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace sph {
 
@@ -30,13 +31,26 @@ std::span<const ExperimentPoint> martin_moyce_height() { return height_table; }
 
 DamBreakState measure_dam_break(const ParticleStore& s, const DamBreakGeometry& g, double dp) {
   DamBreakState state{0.0, 0.0};
+  // The first column is measured from the fluid particle nearest the wall, not from the wall: the
+  // boundary particles' pressure holds the fluid a gap of 1-2 dp away, and a fixed band would empty.
+  double first_x = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != ParticleKind::fluid) continue;
-    const double x = s.x[i] - g.wall_x;
-    state.front_x = std::max(state.front_x, x + 0.5 * dp);
-    if (x < dp) state.column_height = std::max(state.column_height, s.y[i] - g.floor_y + 0.5 * dp);
+    state.front_x = std::max(state.front_x, s.x[i] - g.wall_x + 0.5 * dp);
+    first_x = std::min(first_x, s.x[i]);
   }
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == ParticleKind::fluid && s.x[i] < first_x + dp)
+      state.column_height = std::max(state.column_height, s.y[i] - g.floor_y + 0.5 * dp);
   return state;
+}
+
+double back_wall_undisturbed_until(std::span<const double> times, std::span<const double> front_x,
+                                   const DamBreakGeometry& g, double dp, double gravity) {
+  for (std::size_t k = 0; k < times.size(); ++k)
+    if (front_x[k] >= g.tank_length - 2.0 * dp)
+      return times[k] + g.tank_length / std::sqrt(gravity * g.column_height);
+  return std::numeric_limits<double>::infinity();
 }
 
 Comparison compare(std::span<const double> sim_time, std::span<const double> sim_value,

@@ -30,6 +30,14 @@ struct ExperimentPoint {
   double time;   // dimensionless: T for the front, tau for the height
   double value;  // Z or H
 };
+// Martin & Moyce's channel was long: the wave never came back. In our tank it hits the far wall and
+// returns; the back wall hears of it no sooner than a shallow-water wave at the fastest speed the
+// flow allows, sqrt(g * column_height), can cross the tank. The time (in the simulation's seconds)
+// until which the column height is comparable with the experiment: infinite while the front has not
+// come within 2 dp of the far wall.
+double back_wall_undisturbed_until(std::span<const double> times, std::span<const double> front_x,
+                                   const DamBreakGeometry& geometry, double dp, double gravity);
+
 std::span<const ExperimentPoint> martin_moyce_front();   // Table 2
 std::span<const ExperimentPoint> martin_moyce_height();  // Table 6
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "sph/diagnostics/analytic_solutions.hpp"
 #include "sph/diagnostics/dam_break.hpp"
@@ -47,8 +48,12 @@ class DamBreakProbe final : public Probe {
   }
   Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
                         const std::filesystem::path* out_dir) const override {
-    std::vector<double> T, Z, tau, H;
+    std::vector<double> T, Z, tau, H, front_x;
+    for (const auto& row : values) front_x.push_back(row[0]);
+    const double undisturbed = back_wall_undisturbed_until(times, front_x, geometry_, dp_, g_);
+    std::size_t undisturbed_rows = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
+      if (times[k] <= undisturbed) undisturbed_rows = k + 1;
       T.push_back(times[k] * std::sqrt(2.0 * g_ / a_.L));
       Z.push_back(values[k][0] / a_.L);
       tau.push_back(times[k] * std::sqrt(g_ / a_.L));
@@ -71,10 +76,13 @@ class DamBreakProbe final : public Probe {
     v["front_vs_T"] = comparison_json(compare(T, Z, martin_moyce_front(), 0.0, tank_length));
     const Comparison delayed = best_delay(T, Z, martin_moyce_front(), 0.5, tank_length);
     v["front_vs_T_best_delay"] = comparison_json(delayed);
-    v["height_vs_tau"] = comparison_json(compare(tau, H, martin_moyce_height()));
+    // The height only before the wave reflected at the far wall can have come back.
+    const std::span<const double> tau_compared(tau.data(), undisturbed_rows), H_compared(H.data(), undisturbed_rows);
+    v["height_compared_until_tau"] = undisturbed_rows ? tau[undisturbed_rows - 1] : 0.0;
+    v["height_vs_tau"] = comparison_json(compare(tau_compared, H_compared, martin_moyce_height()));
     // The same physical delay on the tau axis (tau = T / sqrt(2)).
-    v["height_vs_tau_same_delay"] =
-        comparison_json(compare(tau, H, martin_moyce_height(), delayed.delay / std::sqrt(2.0)));
+    v["height_vs_tau_same_delay"] = comparison_json(
+        compare(tau_compared, H_compared, martin_moyce_height(), delayed.delay / std::sqrt(2.0)));
     v["units"] = "front: Z = x/L against T = t sqrt(2g/L); height: H = eta/(2L) against tau = t sqrt(g/L)";
     return v;
   }
