@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
@@ -55,6 +56,18 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
   compose_pictures({dir, dir}, "pressure_t0.020.png", dir / "both.png");
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "both.png"));
   std::filesystem::remove_all(dir);
+}
+
+// The hand-written example of docs/scenes.md, read from its file as `sph run` reads it.
+TEST(HandWrittenScene, DocsExampleRuns) {
+  std::ifstream file(SPH_SOURCE_DIR "/docs/examples/baffle.yaml");
+  ASSERT_TRUE(file) << "docs/examples/baffle.yaml";
+  const std::string yaml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const Scene scene = parse_scene(yaml, "baffle.yaml", {"end_time=0.005"});
+  const RunResult result = run_scene(scene, {"", false, false, nullptr});
+  EXPECT_TRUE(result.stable) << result.diagnosis;
+  EXPECT_EQ(result.summary["fluid_particles"].asUInt64(), 30u * 40u);  // 0.15 x 0.2 at dp = 0.005
+  EXPECT_EQ(result.summary["stability"]["mass_change"].asDouble(), 0.0);
 }
 
 }  // namespace
