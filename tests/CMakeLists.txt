@@ -4,6 +4,7 @@ include(GoogleTest)
 function(sph_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sph2d sph_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # ctest runs cases side by side: threads that sleep at barriers instead of spinning keep an
   # oversubscribed machine from slowing OpenMP teams by orders of magnitude.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
@@ -11,12 +12,12 @@ endfunction()
 
 sph_test(particles_test particles/particle_store_test.cpp)
 sph_test(kernels_test kernels/kernels_test.cpp)
-sph_test(neighbours_test neighbours/neighbour_search_test.cpp)
+sph_test(neighbours_test neighbours/neighbour_search_test.cpp support/allocation_counter.cpp)
 sph_test(io_test io/io_test.cpp)
 target_link_libraries(io_test PRIVATE ${VTK_LIBRARIES})  # reads the files back with VTK's readers
 sph_test(time_test time/integrators_test.cpp)
 sph_test(physics_test physics/lattice_gradients_test.cpp)
-sph_test(solver_test solver/solver_test.cpp)
+sph_test(solver_test solver/solver_test.cpp support/allocation_counter.cpp)
 sph_test(geometry_test geometry/geometry_test.cpp)
 sph_test(scene_test scene/scene_test.cpp)
 sph_test(diagnostics_test diagnostics/dam_break_test.cpp)

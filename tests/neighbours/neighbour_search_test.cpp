@@ -4,10 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <numeric>
 #include <random>
 
@@ -16,33 +13,7 @@
 #include "sph/neighbours/linked_cells.hpp"
 #include "sph/neighbours/periodic_search.hpp"
 #include "sph/neighbours/quadtree.hpp"
-
-// Every heap allocation of this test program is counted, to check that a rebuild makes none.
-namespace {
-std::atomic<std::size_t> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size > 0 ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  ++allocations;
-  const auto a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-// std::stable_sort's buffer comes from the nothrow form.
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  ++allocations;
-  return std::malloc(size > 0 ? size : 1);
-}
-// Not inlined: GCC would then see free() on memory from operator new and warn.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace sph {
 namespace {
@@ -283,9 +254,9 @@ TYPED_TEST(NeighbourBackendTest, RebuildAllocatesNothing) {
   const Cloud c = half_refined(40, 0.01, 0.013);
   NeighbourList list;
   this->backend.build(c.input(2.0), list);
-  const std::size_t before = allocations.load();
+  const std::size_t before = test_support::heap_allocations();
   this->backend.build(c.input(2.0), list);
-  EXPECT_EQ(allocations.load(), before);
+  EXPECT_EQ(test_support::heap_allocations(), before);
 }
 
 // The four-at-a-time inner loop keeps bitwise the pairs of the scalar within_support, including

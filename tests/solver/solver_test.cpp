@@ -10,6 +10,7 @@
 
 #include "sph/scene/builtin_scenes.hpp"
 #include "sph/scene/scene.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace sph {
 namespace {
@@ -148,6 +149,21 @@ TEST(Solver, SameRunOnOneAndTwoThreads) {
   const ParticleStore one = run(1), two = run(2);
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_TRUE(one.x == two.x && one.y == two.y && one.vx == two.vx && one.vy == two.vy && one.rho == two.rho);
+}
+
+// The step loop allocates nothing once its buffers have grown (the first steps and the first sort
+// by cell size them), on a team of two threads.
+TEST(Solver, StepsAllocateNothingOnceWarm) {
+  omp_set_num_threads(2);
+  Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break",
+                            {"viscosity=1e-3", "artificial_viscosity=0.01"});
+  BuiltScene built = build_scene(scene);
+  Solver solver(built.particles, built.solver);
+  for (int k = 0; k < 2 * built.solver.sort_interval + 2; ++k) solver.step();
+  const std::size_t before = test_support::heap_allocations();
+  for (int k = 0; k < 3 * built.solver.sort_interval; ++k) solver.step();
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(test_support::heap_allocations(), before);
 }
 
 TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
+#include "sph/particles/buffer.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -76,7 +77,7 @@ class CsrBuilder {
     out.offsets.resize(n + 1);
     out.offsets[0] = 0;
     for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + counts_[i];
-    out.indices.resize(out.offsets[n]);
+    resize_with_headroom(out.indices, out.offsets[n]);
 
 #pragma omp parallel for schedule(static, 1) if (n >= min_particles_for_threads)
     for (std::size_t t = 0; t < writers_.size(); ++t) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/particles/buffer.hpp"
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/pair_traversal.hpp"
 #include "sph/physics/pass.hpp"
@@ -30,10 +31,10 @@ class PairTablePass final : public Pass {
   std::string_view name() const override { return kWithW ? "pair_kernel_values_and_gradients" : "pair_kernel_gradients"; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t pairs = list.pair_count();
-    table_.dx.resize(pairs);
-    table_.dy.resize(pairs);
-    table_.grad_factor.resize(pairs);
-    if constexpr (kWithW) table_.W.resize(pairs);
+    resize_with_headroom(table_.dx, pairs);
+    resize_with_headroom(table_.dy, pairs);
+    resize_with_headroom(table_.grad_factor, pairs);
+    if constexpr (kWithW) resize_with_headroom(table_.W, pairs);
     parallel_for_particles(s.size(), [&](std::size_t i) {
       const std::size_t end = list.offsets[i + 1];
       for (std::size_t k = list.offsets[i]; k < end; ++k) {
