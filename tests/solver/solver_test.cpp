@@ -174,13 +174,16 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
     return Solver(s, built.solver).pass_names();
   };
   using V = std::vector<std::string>;
-  EXPECT_EQ(passes({}),
-            (V{"pair_kernel_gradients", "tait_pressure", "continuity_and_strain_rate", "momentum_pressure_newtonian"}));
-  EXPECT_EQ(passes({"viscosity=0"}), (V{"pair_kernel_gradients", "tait_pressure", "continuity", "momentum_pressure"}));
+  EXPECT_EQ(passes({}), (V{"pair_kernel_gradients", "continuity_and_strain_rate", "tait_pressure",
+                           "momentum_pressure_newtonian", "continuity_after_kick"}));
+  EXPECT_EQ(passes({"viscosity=0"}),
+            (V{"pair_kernel_gradients", "continuity", "tait_pressure", "momentum_pressure", "continuity_after_kick"}));
+  EXPECT_EQ(passes({"viscosity=0", "integrator=leapfrog"}),
+            (V{"pair_kernel_gradients", "continuity", "tait_pressure", "momentum_pressure"}));
   EXPECT_EQ(passes({"viscosity=0", "density=summation"}),
             (V{"pair_kernel_values_and_gradients", "summation_density", "tait_pressure", "momentum_pressure"}));
   EXPECT_EQ(passes({"density=summation", "artificial_viscosity=0.01"}),
-            (V{"pair_kernel_values_and_gradients", "summation_density", "tait_pressure", "strain_rate",
+            (V{"pair_kernel_values_and_gradients", "summation_density", "strain_rate", "tait_pressure",
                "momentum_pressure_newtonian_artificial_viscosity"}));
 }
 

@@ -1,6 +1,7 @@
-// The integrators on a system with a known solution: a harmonic oscillator a = -omega^2 x,
-// x(0) = 1, v(0) = 0, so x(t) = cos(omega t). Driven through the same predict -> evaluate ->
-// correct cycle as the solver, with the "evaluation" computing the spring force.
+// The integrators on systems with a known solution, driven through the solver's cycle (predict,
+// density rate, before_forces, forces, correct, and the rate of the new velocity if the scheme
+// asks for it): a harmonic oscillator a = -omega^2 x (x(0) = 1, v(0) = 0, x(t) = cos(omega t)),
+// and a sound wave's pair of density and velocity, drho/dt = -omega v, dv/dt = omega (rho - rho0).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,20 @@ namespace sph {
 namespace {
 
 constexpr double omega = 2.0;
+
+// One step of the solver's cycle; `rates` sets drho_dt from the state, `forces` sets ax, ay.
+template <class Rates, class Forces>
+void cycle(Integrator& integrator, ParticleStore& s, double dt, Rates rates, Forces forces) {
+  integrator.predict(s, dt);
+  rates();
+  integrator.before_forces(s, dt);
+  forces();
+  integrator.correct(s, dt);
+  if (integrator.drifts_density_after_kick()) {
+    rates();
+    integrator.after_kick(s, dt);
+  }
+}
 
 struct Oscillator {
   ParticleStore store;
@@ -28,9 +43,7 @@ struct Oscillator {
     store.drho_dt[0] = 0.0;
   }
   void step(double dt) {
-    integrator->predict(store, dt);
-    evaluate();
-    integrator->correct(store, dt);
+    cycle(*integrator, store, dt, [&] { store.drho_dt[0] = 0.0; }, [&] { evaluate(); });
   }
   double energy() const { return 0.5 * (store.vx[0] * store.vx[0] + omega * omega * store.x[0] * store.x[0]); }
 };
@@ -72,6 +85,35 @@ TEST_P(IntegratorTest, BoundedEnergyErrorOverLongRun) {
   EXPECT_LT(late, 1.01 * early);
 }
 
+// The sound wave: the density rate depends on the velocity, the force on the density. Verlet
+// drifts the density around the kick with the velocity of each half (Stormer-Verlet for the pair),
+// so the wave's energy stays bounded over 10^5 steps at omega dt = 0.2, as the oscillator's.
+// Leapfrog (Liu & Liu) takes the rate at t^n from a velocity extrapolated half a step: it
+// amplifies the wave a little each step (an undamped SPH fluid needs some dissipation with it).
+double sound_wave_energy_growth(IntegratorKind kind) {
+  ParticleStore s;
+  s.add(Particle{0.0, 0.0, 0.0, 0.0, 1001.0, 0.0, 1.0, 1.0});
+  auto integrator = make_integrator(kind);
+  integrator->enable_fields(s);
+  auto rates = [&] { s.drho_dt[0] = -omega * s.vx[0]; };
+  auto forces = [&] { s.ax[0] = omega * (s.rho[0] - 1000.0); s.ay[0] = 0.0; };
+  rates();
+  forces();
+  auto energy = [&] { return s.vx[0] * s.vx[0] + (s.rho[0] - 1000.0) * (s.rho[0] - 1000.0); };
+  const double e0 = energy();
+  double late = 0.0;
+  const int steps = 100000;
+  for (int k = 0; k < steps; ++k) {
+    cycle(*integrator, s, 0.1, rates, forces);
+    if (k >= steps - steps / 10) late = std::max(late, energy() / e0 - 1.0);
+  }
+  return late;
+}
+
+TEST(Verlet, SoundWaveKeepsItsEnergy) { EXPECT_LT(sound_wave_energy_growth(IntegratorKind::verlet), 0.04); }
+
+TEST(Leapfrog, SoundWaveGrowsSlowly) { EXPECT_GT(sound_wave_energy_growth(IntegratorKind::leapfrog), 0.04); }
+
 INSTANTIATE_TEST_SUITE_P(BothSchemes, IntegratorTest,
                          ::testing::Values(IntegratorKind::leapfrog, IntegratorKind::verlet),
                          [](const auto& p) { return std::string(to_string(p.param)); });
@@ -98,12 +140,7 @@ TEST_P(IntegratorTest, WallParticlesStayPutButIntegrateDensity) {
   s.add(Particle{0.5, 0.25, 0.0, 0.0, 1000.0, 0.0, 1.0, 0.1, ParticleKind::wall});
   auto integrator = make_integrator(GetParam());
   integrator->enable_fields(s);
-  for (int k = 0; k < 10; ++k) {
-    integrator->predict(s, 0.01);
-    s.ax[0] = 5.0;
-    s.drho_dt[0] = 100.0;
-    integrator->correct(s, 0.01);
-  }
+  for (int k = 0; k < 10; ++k) cycle(*integrator, s, 0.01, [&] { s.drho_dt[0] = 100.0; }, [&] { s.ax[0] = 5.0; });
   EXPECT_EQ(s.x[0], 0.5);
   EXPECT_EQ(s.y[0], 0.25);
   EXPECT_EQ(s.vx[0], 0.0);

@@ -26,7 +26,6 @@ enum class OptionalField : std::uint8_t {
   density_rate,   // drho_dt
   strain_rate,    // eps_xx, eps_xy, eps_yy (the sums under eq. 16)
   staggered,      // vx_half, vy_half, rho_half: leapfrog's half-step velocity and density (eq. 19)
-  step_start,     // vx_start, vy_start, rho_start: the state at the start of a Verlet step (eq. 36)
   count
 };
 
@@ -55,7 +54,6 @@ class ParticleStore {
   std::vector<double> drho_dt;
   std::vector<double> eps_xx, eps_xy, eps_yy;
   std::vector<double> vx_half, vy_half, rho_half;
-  std::vector<double> vx_start, vy_start, rho_start;
 
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }
@@ -118,11 +116,6 @@ class ParticleStore {
       f(std::string_view("vx_half"), s.vx_half);
       f(std::string_view("vy_half"), s.vy_half);
       f(std::string_view("rho_half"), s.rho_half);
-    }
-    if (s.enabled(OptionalField::step_start)) {
-      f(std::string_view("vx_start"), s.vx_start);
-      f(std::string_view("vy_start"), s.vy_start);
-      f(std::string_view("rho_start"), s.rho_start);
     }
   }
 

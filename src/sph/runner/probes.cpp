@@ -133,7 +133,7 @@ class TaylorGreenProbe final : public Probe {
 class HydrostaticProbe final : public Probe {
  public:
   HydrostaticProbe(const Scene& scene, const HydrostaticAnalysis& a)
-      : rho0_(scene.solver.eos.rho0), g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)), surface_(a.surface_y) {
+      : rho0_(scene.solver.eos.rho0), background_(scene.solver.eos.background), g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)), surface_(a.surface_y) {
     depth_ = surface_ - bounding_box(scene.fluids.front().shape).y0;
   }
   std::vector<std::string> columns() const override { return {"pressure_error_l2", "max_speed_over_sqrt_gH"}; }
@@ -142,7 +142,8 @@ class HydrostaticProbe final : public Probe {
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (s.kind[i] != ParticleKind::fluid) continue;
       const double exact = rho0_ * g_ * (surface_ - s.y[i]);
-      err2 += (s.p[i] - exact) * (s.p[i] - exact);
+      const double p = s.p[i] - background_;
+      err2 += (p - exact) * (p - exact);
       ref2 += exact * exact;
       max_speed = std::max(max_speed, std::hypot(s.vx[i], s.vy[i]));
     }
@@ -158,7 +159,7 @@ class HydrostaticProbe final : public Probe {
   }
 
  private:
-  double rho0_, g_, surface_, depth_;
+  double rho0_, background_, g_, surface_, depth_;
 };
 
 // Velocity profile against the start-up series of Morris, Fox & Zhu (1997).

@@ -52,6 +52,7 @@ BuiltScene build_scene(const Scene& scene) {
       double pressure = 0.0;
       if (f.pressure == InitialPressure::hydrostatic) pressure = hydrostatic(p, f.surface_y);
       if (f.pressure == InitialPressure::field) pressure = (*f.pressure_field)({p.x, p.y});
+      pressure += o.eos.background;  // the scene's pressures are relative to the background
       particles.push_back(Particle{p.x, p.y, f.vx({p.x, p.y}), f.vy({p.x, p.y}), o.eos.density(pressure), pressure, mass,
                                    h, ParticleKind::fluid, 0});
     }
@@ -68,6 +69,7 @@ BuiltScene build_scene(const Scene& scene) {
       for (const FluidRegion& f : scene.fluids)
         if (f.pressure == InitialPressure::hydrostatic && distance_to(bounding_box(f.shape), p) < reach)
           pressure = std::max(pressure, hydrostatic(p, f.surface_y));
+      pressure += o.eos.background;
       const double vx = w.velocity ? w.velocity->first({0.0}) : 0.0, vy = w.velocity ? w.velocity->second({0.0}) : 0.0;
       particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.density(pressure), pressure, wall_mass, h, ParticleKind::wall, 0});
     }
@@ -82,7 +84,7 @@ BuiltScene build_scene(const Scene& scene) {
     if (!outlet.velocity) continue;
     const auto [vx, vy] = *outlet.velocity;
     for (const Point& p : fill_rectangle(outlet.region, dp))
-      particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.rho0, 0.0, wall_mass, h, ParticleKind::outlet, 0});
+      particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.rho0, o.eos.background, wall_mass, h, ParticleKind::outlet, 0});
   }
 
   built.particles.add(particles);  // ids follow the order above, from 0

@@ -265,6 +265,8 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   require(o.eos.c0 > 0.0, top, "c0", "speed of sound must be > 0, got " + std::to_string(o.eos.c0));
   o.eos.gamma = top.number("gamma", 7.0);
   require(o.eos.gamma >= 1.0 && o.eos.gamma <= 7.0, top, "gamma", "the Tait exponent must lie in [1, 7]");
+  o.eos.background = top.number("background_pressure", 0.0);
+  require(o.eos.background >= 0.0, top, "background_pressure", "must be >= 0 (it keeps a confined flow out of negative pressure)");
   o.mu = top.number("viscosity", 1.0e-3);
   require(o.mu >= 0.0, top, "viscosity", "dynamic viscosity must be >= 0");
   o.artificial_viscosity = top.number("artificial_viscosity", 0.0);

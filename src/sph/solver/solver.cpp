@@ -25,10 +25,13 @@ auto with_flag(bool flag, F&& f) {
 }
 
 // The pipeline for one kernel type K. Only the pair-table and summation passes see the kernel;
-// the others read the per-pair separations and gradient factors from the table.
+// the others read the per-pair separations and gradient factors from the table. The density and
+// its rates come first, the pressure and forces after them (from `first_force`): the integrator
+// may drift the density in between.
 template <class K>
-std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const SolverOptions& o, PairTable& table) {
-  std::vector<std::unique_ptr<Pass>> passes;
+Pipeline assemble_passes(const K& kernel, const SolverOptions& o, PairTable& table) {
+  Pipeline pipeline;
+  auto& passes = pipeline.passes;
   const bool continuity = o.density == DensityForm::continuity;
   const bool newtonian = o.mu > 0.0;
   const Domain& d = o.domain;
@@ -41,7 +44,6 @@ std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const Solver
     return 0;
   });
   if (!continuity) passes.push_back(std::make_unique<SummationDensityPass<K>>(kernel, table, o.eos.rho0));
-  passes.push_back(std::make_unique<PressurePass>(o.eos));
   with_flag(continuity, [&](auto c) {
     with_flag(newtonian, [&](auto v) {
       if constexpr (c.value || v.value) passes.push_back(std::make_unique<RatesPass<c.value, v.value>>(table));
@@ -49,6 +51,8 @@ std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const Solver
     });
     return 0;
   });
+  pipeline.first_force = passes.size();
+  passes.push_back(std::make_unique<PressurePass>(o.eos));
   const MomentumParameters momentum{o.gravity_x, o.gravity_y, o.mu, o.artificial_viscosity, o.eos.c0};
   with_flag(newtonian, [&](auto v) {
     with_flag(o.artificial_viscosity > 0.0, [&](auto av) {
@@ -57,7 +61,8 @@ std::vector<std::unique_ptr<Pass>> assemble_passes(const K& kernel, const Solver
     });
     return 0;
   });
-  return passes;
+  if (continuity) pipeline.density_rate_after_kick = std::make_unique<RatesPass<true, false>>(table);
+  return pipeline;
 }
 
 // The chosen backend, wrapped for the periodic axes if there are any.
@@ -91,7 +96,8 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
   store_.enable(OptionalField::acceleration);
   store_.enable(OptionalField::density_rate);
   if (options_.mu > 0.0) store_.enable(OptionalField::strain_rate);
-  passes_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, pair_table_); }, options_.kernel);
+  pipeline_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, pair_table_); }, options_.kernel);
+  if (!integrator_->drifts_density_after_kick()) pipeline_.density_rate_after_kick.reset();
   options_.time_step.mu = options_.mu;
   options_.time_step.artificial_viscosity = options_.artificial_viscosity;
   evaluate();
@@ -101,7 +107,8 @@ Solver::~Solver() = default;
 
 std::vector<std::string> Solver::pass_names() const {
   std::vector<std::string> names;
-  for (const auto& pass : passes_) names.emplace_back(pass->name());
+  for (const auto& pass : pipeline_.passes) names.emplace_back(pass->name());
+  if (pipeline_.density_rate_after_kick) names.emplace_back("continuity_after_kick");
   return names;
 }
 
@@ -116,7 +123,7 @@ void Solver::build_neighbours() {
 void Solver::evaluate() {
   check_state();
   build_neighbours();
-  for (auto& pass : passes_) pass->run(store_, neighbours_);
+  for (auto& pass : pipeline_.passes) pass->run(store_, neighbours_);
 }
 
 StepReport Solver::step(double max_dt) {
@@ -141,9 +148,16 @@ StepReport Solver::step(double max_dt) {
     sort_by_cell(store_, support_ * h_max, sort_grid_);
   }
   build_neighbours();
-  for (auto& pass : passes_) pass->run(store_, neighbours_);
+  const auto& passes = pipeline_.passes;
+  for (std::size_t k = 0; k < pipeline_.first_force; ++k) passes[k]->run(store_, neighbours_);
+  integrator_->before_forces(store_, report.dt);
+  for (std::size_t k = pipeline_.first_force; k < passes.size(); ++k) passes[k]->run(store_, neighbours_);
   integrator_->correct(store_, report.dt);
   move_walls(t_eval, time_ + report.dt);
+  if (pipeline_.density_rate_after_kick) {  // the same pair table, the new velocities
+    pipeline_.density_rate_after_kick->run(store_, neighbours_);
+    integrator_->after_kick(store_, report.dt);
+  }
   wrap_periodic();
   time_ += report.dt;
   ++steps_;

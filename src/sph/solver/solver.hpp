@@ -81,6 +81,14 @@ struct StepReport {
   TimeStepLimit limit;
 };
 
+// The passes of one step in order; the forces (pressure on) start at first_force. A scheme that
+// drifts the density after the kick gets the continuity rate of the new velocity from the last.
+struct Pipeline {
+  std::vector<std::unique_ptr<Pass>> passes;
+  std::size_t first_force = 0;
+  std::unique_ptr<Pass> density_rate_after_kick;
+};
+
 class Solver {
  public:
   Solver(ParticleStore& store, SolverOptions options);
@@ -123,8 +131,8 @@ class Solver {
   double support_;
   std::unique_ptr<NeighbourSearch> search_;
   std::unique_ptr<Integrator> integrator_;
-  PairTable pair_table_;  // before passes_: they refer to it
-  std::vector<std::unique_ptr<Pass>> passes_;
+  PairTable pair_table_;  // before pipeline_: its passes refer to it
+  Pipeline pipeline_;
   NeighbourList neighbours_;
   CellGrid sort_grid_;
   std::vector<std::uint8_t> remove_flag_;

@@ -34,9 +34,16 @@ class Integrator {
   virtual double evaluation_point() const = 0;
   // Moves the store to the state at which this step's rates are evaluated.
   virtual void predict(ParticleStore& store, double dt) = 0;
-  // Advances to the end of the step with the rates just evaluated; afterwards x, v and rho are the
-  // state at the new time.
+  // Between the density rate and the pressure: a scheme that drifts the density before the kick
+  // does it here, with the rate of the velocity at the start of the step.
+  virtual void before_forces(ParticleStore&, double) {}
+  // Advances to the end of the step with the rates just evaluated; afterwards x and v are the
+  // state at the new time, and rho too unless drifts_density_after_kick().
   virtual void correct(ParticleStore& store, double dt) = 0;
+  // Whether the scheme drifts the density again after the kick, with the density rate of the new
+  // velocity (which the solver evaluates on the same pair table and passes to after_kick()).
+  virtual bool drifts_density_after_kick() const { return false; }
+  virtual void after_kick(ParticleStore&, double) {}
 };
 
 enum class IntegratorKind { leapfrog, verlet };

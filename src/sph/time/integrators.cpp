@@ -53,43 +53,38 @@ void Leapfrog::correct(ParticleStore& s, double dt) {
 void Verlet::enable_fields(ParticleStore& s) const {
   s.enable(OptionalField::acceleration);
   s.enable(OptionalField::density_rate);
-  s.enable(OptionalField::step_start);
 }
 
 void Verlet::predict(ParticleStore& s, double dt) {
   const double half = 0.5 * dt;
-  const std::size_t n = s.size();
-  if (density_.enabled) {
-    parallel_for_particles(n, [&](std::size_t i) {
-      s.rho_start[i] = s.rho[i];
-      s.rho[i] = integrated_density(s, i, s.rho[i] + half * s.drho_dt[i], density_);
-    });
-  }
-  parallel_for_particles(n, [&](std::size_t i) {
-    s.vx_start[i] = s.vx[i];
-    s.vy_start[i] = s.vy[i];
+  parallel_for_particles(s.size(), [&](std::size_t i) {
     if (!moves(s, i)) return;
     s.x[i] += half * s.vx[i];
     s.y[i] += half * s.vy[i];
-    s.vx[i] += half * s.ax[i];
-    s.vy[i] += half * s.ay[i];
   });
 }
 
+void Verlet::before_forces(ParticleStore& s, double dt) { drift_density_half(s, dt); }
+
 void Verlet::correct(ParticleStore& s, double dt) {
   const double half = 0.5 * dt;
-  const std::size_t n = s.size();
-  if (density_.enabled) {
-    parallel_for_particles(n, [&](std::size_t i) {
-      s.rho[i] = integrated_density(s, i, s.rho_start[i] + dt * s.drho_dt[i], density_);
-    });
-  }
-  parallel_for_particles(n, [&](std::size_t i) {
+  parallel_for_particles(s.size(), [&](std::size_t i) {
     if (!moves(s, i)) return;
-    s.vx[i] = s.vx_start[i] + dt * s.ax[i];
-    s.vy[i] = s.vy_start[i] + dt * s.ay[i];
+    s.vx[i] += dt * s.ax[i];
+    s.vy[i] += dt * s.ay[i];
     s.x[i] += half * s.vx[i];
     s.y[i] += half * s.vy[i];
+  });
+}
+
+void Verlet::after_kick(ParticleStore& s, double dt) { drift_density_half(s, dt); }
+
+// Either half of the density drift: the rate was just evaluated with the velocity of this half.
+void Verlet::drift_density_half(ParticleStore& s, double dt) const {
+  if (!density_.enabled) return;
+  const double half = 0.5 * dt;
+  parallel_for_particles(s.size(), [&](std::size_t i) {
+    s.rho[i] = integrated_density(s, i, s.rho[i] + half * s.drho_dt[i], density_);
   });
 }
 
