@@ -126,6 +126,19 @@ domain:
   EXPECT_EQ(s.size(), in_circle + 300u);  // the L-shaped polygon: 3 cells of 10 x 10
 }
 
+// The background pressure adds to every particle's pressure and leaves the densities as they were:
+// the scene's pressures (hydrostatic here) are relative to it.
+TEST(Scene, BackgroundPressureShiftsPressureNotDensity) {
+  const BuiltScene plain = build_scene(parse_scene(minimal, "case.yaml"));
+  const BuiltScene shifted = build_scene(parse_scene(minimal, "case.yaml", {"background_pressure=5000"}));
+  ASSERT_EQ(plain.particles.size(), shifted.particles.size());
+  for (std::size_t i = 0; i < plain.particles.size(); ++i) {
+    EXPECT_NEAR(shifted.particles.rho[i], plain.particles.rho[i], 1e-12 * plain.particles.rho[i]);
+    EXPECT_NEAR(shifted.particles.p[i], plain.particles.p[i] + 5000.0, 1e-9);
+  }
+  EXPECT_NEAR(shifted.solver.eos.pressure(shifted.solver.eos.rho0), 5000.0, 1e-9);
+}
+
 TEST(Scene, MovingWallFollowsItsLaw) {
   const std::string yaml = minimal + R"(  - plate: [0.3, 0.05, 0.33, 0.15]
     layers: 1
@@ -196,6 +209,7 @@ TEST(SceneErrors, ImpossibleValues) {
                  "does not fit inside the tank");
   expect_refused(minimal, "'gamma'", {"gamma=9"});
   expect_refused(minimal, "'cfl'", {"cfl=2"});
+  expect_refused(minimal, "'background_pressure': must be >= 0", {"background_pressure=-1"});
 }
 
 // Issue 4's bad input: refused with a message naming the region.
