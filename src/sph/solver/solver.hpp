@@ -94,8 +94,8 @@ class Solver {
   Solver(ParticleStore& store, SolverOptions options);
   ~Solver();
 
-  // Evaluates the rates and pressure at the initial state (so that diagnostics and the first
-  // Verlet prediction have them). Called by the constructor.
+  // Evaluates the rates and pressure at the initial state (so that diagnostics and leapfrog's
+  // first half kick have them). Called by the constructor.
   void evaluate();
 
   // One time step, at most max_dt long (to land on output times). Throws SimulationError when a
