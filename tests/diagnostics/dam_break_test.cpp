@@ -29,10 +29,12 @@ TEST(DamBreakMeasure, FrontAndHeightAreTheFluidsEdges) {
   EXPECT_NEAR(d.column_height, 0.2, 1e-12);
 }
 
-// Dynamic boundary particles hold the fluid 1-2 dp off the wall: the height is still the first column's.
+// Dynamic boundary particles hold the fluid 1-2 dp off the wall: the height is still the first
+// column's; neither a splash further out nor one low particle nearer the wall changes it.
 TEST(DamBreakMeasure, HeightFollowsTheFirstColumnAcrossAWallGap) {
   ParticleStore s = block(10, 20, 2.5 * dp);
-  s.add(Particle{12.5 * dp, 0.35, 0, 0, 1000, 0, 0.1, 0.013});  // a splash further out does not count
+  s.add(Particle{12.5 * dp, 0.35, 0, 0, 1000, 0, 0.1, 0.013});
+  s.add(Particle{1.0 * dp, 0.5 * dp, 0, 0, 1000, 0, 0.1, 0.013});
   EXPECT_NEAR(measure_dam_break(s, geometry, dp).column_height, 0.2, 1e-12);
 }
 

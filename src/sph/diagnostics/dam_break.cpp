@@ -31,17 +31,17 @@ std::span<const ExperimentPoint> martin_moyce_height() { return height_table; }
 
 DamBreakState measure_dam_break(const ParticleStore& s, const DamBreakGeometry& g, double dp) {
   DamBreakState state{0.0, 0.0};
-  // The first column is measured from the fluid particle nearest the wall, not from the wall: the
-  // boundary particles' pressure holds the fluid a gap of 1-2 dp away, and a fixed band would empty.
-  double first_x = std::numeric_limits<double>::infinity();
+  // The height in a band along the wall as wide as 0.1 L (at least 3 dp): the boundary particles'
+  // pressure holds the fluid 1-2 dp off the wall, so a band of 1 dp empties; and a band anchored at
+  // the fluid particle nearest the wall jumps down whenever one low particle comes closer. The
+  // surface falls away from the wall, so the highest particle in the band is the one at the wall.
+  const double band = std::max(0.1 * g.L, 3.0 * dp);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != ParticleKind::fluid) continue;
-    state.front_x = std::max(state.front_x, s.x[i] - g.wall_x + 0.5 * dp);
-    first_x = std::min(first_x, s.x[i]);
+    const double x = s.x[i] - g.wall_x;
+    state.front_x = std::max(state.front_x, x + 0.5 * dp);
+    if (x < band) state.column_height = std::max(state.column_height, s.y[i] - g.floor_y + 0.5 * dp);
   }
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == ParticleKind::fluid && s.x[i] < first_x + dp)
-      state.column_height = std::max(state.column_height, s.y[i] - g.floor_y + 0.5 * dp);
   return state;
 }
 

@@ -21,7 +21,7 @@ struct DamBreakGeometry {
 
 struct DamBreakState {
   double front_x;        // largest x of the fluid from the back wall (particle edge: centre + dp/2)
-  double column_height;  // fluid height at the back wall (first column of particles, edge: + dp/2)
+  double column_height;  // fluid height at the back wall (highest particle within max(0.1 L, 3 dp), edge: + dp/2)
 };
 
 DamBreakState measure_dam_break(const ParticleStore& store, const DamBreakGeometry& geometry, double dp);
