@@ -4,7 +4,8 @@
 #     Gaussian + Verlet, to t = 1 s;
 #   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to
 #     t = 0.3 s: the whole front table (T <= 3.33) and the height table to tau = 2.5;
-#   - the analytic benchmarks (Taylor-Green, hydrostatic, Poiseuille) at two resolutions.
+#   - the analytic benchmarks (Taylor-Green, hydrostatic, Poiseuille) at two resolutions, the
+#     hydrostatic tank also with artificial viscosity 0.01.
 # Then tabulates them (sph compare) into out/validation/*.md and plots the dam breaks.
 # A run whose summary.json exists is kept (delete its folder to redo it).
 #   scripts/validate.sh [OUT=out/validation]
@@ -27,6 +28,8 @@ runs=(
   "taylor_green_100 taylor_green --set resolution=100"
   "hydrostatic_20 hydrostatic --set resolution=20"
   "hydrostatic_40 hydrostatic --set resolution=40"
+  "hydrostatic_20_av hydrostatic --set resolution=20 --set artificial_viscosity=0.01"
+  "hydrostatic_40_av hydrostatic --set resolution=40 --set artificial_viscosity=0.01"
   "poiseuille_20 poiseuille --set resolution=20"
   "poiseuille_40 poiseuille --set resolution=40"
 )
@@ -38,7 +41,7 @@ printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift;
   "$sph" compare $fig3 --picture pressure_t0.400.png --out fig3_t0.4.png > fig3.md
   "$sph" compare $fig3 --picture pressure_t0.800.png --out fig3_t0.8.png > /dev/null
   "$sph" compare dam_break_3200 dam_break_12800 dam_break_51200 > dam_break_resolution.md
-  "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 poiseuille_20 poiseuille_40 > benchmarks.md
+  "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 hydrostatic_20_av hydrostatic_40_av poiseuille_20 poiseuille_40 > benchmarks.md
 )
 scripts/plot_dam_break.sh "$out/dam_break_3200" "$out/dam_break_12800" "$out/dam_break_51200"
 echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/benchmarks.md"
