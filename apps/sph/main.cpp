@@ -64,8 +64,8 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
                static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
                s["wall_seconds"].asDouble(), s["particle_steps_per_second"].asDouble());
   if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
-  if (s.isMember("validation")) {
-    const Json::Value& v = s["validation"];
+  const Json::Value& v = s["validation"];
+  if (v.isMember("front_vs_T")) {
     std::fprintf(stderr,
                  "sph: Martin & Moyce front Z(T): RMS %.3f L, max %.3f L (%u points); after a delay of %.3f in T: RMS %.3f L\n"
                  "sph: Martin & Moyce height H(tau): RMS %.3f, max %.3f (%u points)\n",
@@ -73,6 +73,12 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
                  v["front_vs_T_best_delay"]["delay"].asDouble(), v["front_vs_T_best_delay"]["rms"].asDouble(),
                  v["height_vs_tau"]["rms"].asDouble(), v["height_vs_tau"]["max"].asDouble(),
                  v["height_vs_tau"]["points"].asUInt());
+  } else if (v.isObject()) {  // an analytic benchmark: each error norm's history
+    for (const std::string& name : v.getMemberNames())
+      if (v[name].isObject() && v[name].isMember("max_over_time"))
+        std::fprintf(stderr, "sph: %s (%s): %.3g at t = %.4g s, largest %.3g\n", name.c_str(),
+                     v["reference"].asCString(), v[name]["final"].asDouble(), v[name]["final_time"].asDouble(),
+                     v[name]["max_over_time"].asDouble());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
   if (result.interrupted) return 130;
