@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long validation runs (hours on 2 cores), two at a time on one thread each:
+# The long validation runs (about an hour on 2 cores), two at a time on one thread each:
 #   - the paper's Fig. 3 study at 3200 fluid particles: cubic + leapfrog, Gaussian + leapfrog,
 #     Gaussian + Verlet, to t = 1 s;
 #   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to

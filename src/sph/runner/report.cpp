@@ -33,14 +33,26 @@ std::string number(const Json::Value& v, const char* format) {
   return buffer;
 }
 
+// An analytic benchmark's error norms, "name final / largest" each; "-" for other runs.
+std::string error_norms(const Json::Value& validation) {
+  std::string out;
+  if (!validation.isObject()) return "-";
+  for (const std::string& name : validation.getMemberNames()) {
+    const Json::Value& e = validation[name];
+    if (!e.isObject() || !e.isMember("max_over_time")) continue;
+    out += (out.empty() ? "" : ", ") + name + " " + number(e["final"], "%.3g") + " / " + number(e["max_over_time"], "%.3g");
+  }
+  return out.empty() ? "-" : out;
+}
+
 }  // namespace
 
 std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
   std::ostringstream table;
   table << "| run | kernel | integrator | fluid | stable | max density error | min pair distance / dp "
            "| wall penetrations | energy change | front RMS / L | front RMS after delay / L (delay) | height RMS "
-           "| particle-steps/s |\n";
-  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| error norms (final / largest) | particle-steps/s |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& run : runs) {
     const Json::Value s = read_summary(run);
     const Json::Value& st = s["stability"];
@@ -52,7 +64,8 @@ std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
           << st["max_wall_penetrations"].asUInt64() << " | " << number(st["energy_change_over_initial_potential"], "%+.3f")
           << " | " << number(v["front_vs_T"]["rms"], "%.3f") << " | " << number(v["front_vs_T_best_delay"]["rms"], "%.3f")
           << " (" << number(v["front_vs_T_best_delay"]["delay"], "%.3f") << ") | "
-          << number(v["height_vs_tau"]["rms"], "%.3f") << " | " << number(s["particle_steps_per_second"], "%.3g") << " |\n";
+          << number(v["height_vs_tau"]["rms"], "%.3f") << " | " << error_norms(v) << " | "
+          << number(s["particle_steps_per_second"], "%.3g") << " |\n";
   }
   return table.str();
 }

@@ -8,7 +8,8 @@
 
 namespace sph {
 
-// One row per run directory: configuration, stability measures, validation numbers, speed.
+// One row per run directory: configuration, stability measures, validation numbers (the dam
+// break's against Martin & Moyce, a benchmark's error norms), speed.
 std::string comparison_table(const std::vector<std::filesystem::path>& runs);
 
 // The picture `name` (e.g. "pressure_t0.400.png") of every run, side by side, written to `out`.
