@@ -18,7 +18,7 @@ done
 gnuplot <<GP
 set datafile separator ','
 set key autotitle columnhead
-set terminal pngcairo size 900,600 font ',12'
+set terminal pngcairo size 900,600 font ',12' noenhanced  # run names keep their underscores
 set grid
 set output '$first/front.png'
 set title 'Surge front: SPH against Martin & Moyce (1952), Table 2'
