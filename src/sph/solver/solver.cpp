@@ -27,9 +27,9 @@ auto with_flag(bool flag, F&& f) {
 // The pipeline for one kernel type K. Only the pair-table and summation passes see the kernel;
 // the others read the per-pair separations and gradient factors from the table. The density and
 // its rates come first, the pressure and forces after them (from `first_force`): the integrator
-// may drift the density in between.
+// may drift the density in between, and again after the kick (`drifts_after_kick`).
 template <class K>
-Pipeline assemble_passes(const K& kernel, const SolverOptions& o, PairTable& table) {
+Pipeline assemble_passes(const K& kernel, const SolverOptions& o, PairTable& table, bool drifts_after_kick) {
   Pipeline pipeline;
   auto& passes = pipeline.passes;
   const bool continuity = o.density == DensityForm::continuity;
@@ -61,7 +61,7 @@ Pipeline assemble_passes(const K& kernel, const SolverOptions& o, PairTable& tab
     });
     return 0;
   });
-  if (continuity) pipeline.density_rate_after_kick = std::make_unique<RatesPass<true, false>>(table);
+  if (continuity && drifts_after_kick) pipeline.density_rate_after_kick = std::make_unique<RatesPass<true, false>>(table);
   return pipeline;
 }
 
@@ -96,8 +96,9 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
   store_.enable(OptionalField::acceleration);
   store_.enable(OptionalField::density_rate);
   if (options_.mu > 0.0) store_.enable(OptionalField::strain_rate);
-  pipeline_ = std::visit([&](const auto& k) { return assemble_passes(k, options_, pair_table_); }, options_.kernel);
-  if (!integrator_->drifts_density_after_kick()) pipeline_.density_rate_after_kick.reset();
+  pipeline_ = std::visit(
+      [&](const auto& k) { return assemble_passes(k, options_, pair_table_, integrator_->drifts_density_after_kick()); },
+      options_.kernel);
   options_.time_step.mu = options_.mu;
   options_.time_step.artificial_viscosity = options_.artificial_viscosity;
   evaluate();
