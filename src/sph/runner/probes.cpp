@@ -133,7 +133,10 @@ class TaylorGreenProbe final : public Probe {
 class HydrostaticProbe final : public Probe {
  public:
   HydrostaticProbe(const Scene& scene, const HydrostaticAnalysis& a)
-      : rho0_(scene.solver.eos.rho0), background_(scene.solver.eos.background), g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)), surface_(a.surface_y) {
+      : rho0_(scene.solver.eos.rho0),
+        background_(scene.solver.eos.background),
+        g_(std::hypot(scene.solver.gravity_x, scene.solver.gravity_y)),
+        surface_(a.surface_y) {
     depth_ = surface_ - bounding_box(scene.fluids.front().shape).y0;
   }
   std::vector<std::string> columns() const override { return {"pressure_error_l2", "max_speed_over_sqrt_gH"}; }
