@@ -161,7 +161,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   std::map<TimeStepLimit, std::size_t> limit_counts;
   TimeStepLimit last_limit = scene.solver.time_step.adaptive ? TimeStepLimit::acoustic : TimeStepLimit::fixed;
   double last_dt = 0.0;
-  const double total_particles = static_cast<double>(store.size());
+  double particle_steps = 0.0;  // summed per step: splitting, merging and outlets change the count
 
   auto record = [&]() {
     Row row{solver.time(), solver.steps(), last_dt, last_limit,
@@ -204,6 +204,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         break;
       }
       const StepReport step = solver.step(schedule.next(solver.time()) - solver.time());
+      particle_steps += static_cast<double>(store.size());
       last_dt = step.dt;
       last_limit = step.limit;
       ++limit_counts[step.limit];
@@ -240,7 +241,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["end_time"] = scene.end_time;
   s["wall_seconds"] = wall_seconds;
   s["threads"] = omp_get_max_threads();
-  s["particle_steps_per_second"] = wall_seconds > 0.0 ? total_particles * static_cast<double>(solver.steps()) / wall_seconds : 0.0;
+  s["particle_steps_per_second"] = wall_seconds > 0.0 ? particle_steps / wall_seconds : 0.0;
   s["kernel"] = std::string(kernel_name(scene.solver.kernel));
   s["h_over_dp"] = scene.h_over_dp;
   s["dp"] = scene.dp;
@@ -273,6 +274,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   st["energy_change_over_initial_potential"] = e0 != 0.0 ? (e1 - e0) / std::abs(e0) : 0.0;
   // Fluid mass now plus what left through outlets, against the start: zero to round-off.
   st["mass_change"] = rows.back().flow.mass + solver.removed_mass() - rows.front().flow.mass;
+  if (scene.solver.refinement) {
+    s["refinement"]["split_particles"] = static_cast<Json::UInt64>(solver.split_count());
+    s["refinement"]["merged_groups"] = static_cast<Json::UInt64>(solver.merge_count());
+    s["refinement"]["fluid_particles_at_end"] = static_cast<Json::UInt64>(store.count(ParticleKind::fluid));
+  }
   s["removed_at_outlets"] = static_cast<Json::UInt64>(solver.removed_at_outlets());
   s["removed_escaped"] = static_cast<Json::UInt64>(solver.removed_escaped());
 
