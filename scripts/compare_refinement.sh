@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The dam break with a refinement zone (the lower part of the column and the floor ahead,
-# y < L/2), against the unrefined run with the same starting particles and against an unrefined
-# run with about as many particles as the refined one ends with (12800), to t = 0.3 s (the whole
-# Martin & Moyce front table); one run after another, into out/refinement/<name>.
+# The dam break to t = 0.3 s (the whole Martin & Moyce front table), one run after another into
+# out/refinement/<name>: unrefined (3200 fluid); refined in a zone over the lower part of the
+# column and the floor ahead (y < L/2); unrefined with about as many particles as that run ends
+# with (12800); refined in the column's place (x < L), without and with merging, so that the
+# fluid the surge carries out of the zone merges back.
 #   BUILD=build scripts/compare_refinement.sh [key=value ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,6 +11,7 @@ sph="${BUILD:-build}/apps/sph/sph"
 out=out/refinement
 mkdir -p "$out"
 zone="refinement.zones=[{rectangle: [0, 0, 4*L, L/2]}]"
+column="refinement.zones=[{rectangle: [0, 0, L, 2*L]}]"
 run() {
   local name=$1
   shift
@@ -21,6 +23,7 @@ extra=()
 for s in "$@"; do extra+=(--set "$s"); done
 run unrefined_3200 "${extra[@]}"
 run refined --set "$zone" "${extra[@]}"
-run refined_merging --set "$zone" --set refinement.merge=on "${extra[@]}"
 run unrefined_12800 --set resolution=80 "${extra[@]}"
-"$sph" compare "$out/unrefined_3200" "$out/refined" "$out/refined_merging" "$out/unrefined_12800"
+run column --set "$column" "${extra[@]}"
+run column_merging --set "$column" --set refinement.merge=on "${extra[@]}"
+"$sph" compare "$out"/{unrefined_3200,refined,unrefined_12800,column,column_merging}

@@ -285,12 +285,15 @@ TEST(Splitting, SplitLatticeDensityMatchesThePrediction) {
 TEST(Splitting, SameOnOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
+    // The velocity-gradient criterion: the particles it splits merge again once the flow near
+    // them calms (by step 200 of the collapse).
     Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break",
-                              {"refinement.zones=[{rectangle: [0, 0, 4*L, L/2]}]", "refinement.merge=on"});
+                              {"refinement.velocity_gradient=10", "refinement.merge=on"});
     BuiltScene built = build_scene(scene);
     Solver solver(built.particles, built.solver);
-    for (int k = 0; k < 60; ++k) solver.step();
+    for (int k = 0; k < 220; ++k) solver.step();
     EXPECT_GT(solver.split_count(), 0u);
+    EXPECT_GT(solver.merge_count(), 0u);
     return built.particles;
   };
   const ParticleStore one = run(1), two = run(2);
