@@ -25,6 +25,8 @@ add_library(sph2d
   sph/scene/scene_builder.cpp
   sph/scene/builtin_scenes.cpp
   sph/diagnostics/flow_diagnostics.cpp
+  sph/diagnostics/enclosed_voids.cpp
+  sph/diagnostics/stability_criteria.cpp
   sph/diagnostics/dam_break.cpp
   sph/runner/run.cpp
   sph/runner/probes.cpp

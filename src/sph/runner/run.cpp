@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "sph/diagnostics/flow_diagnostics.hpp"
+#include "sph/diagnostics/stability_criteria.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/json_output.hpp"
 #include "sph/io/particle_image.hpp"
@@ -78,7 +79,8 @@ std::vector<std::string> csv_columns(const Probe* probe) {
   if (probe)
     for (const std::string& name : probe->columns()) c.push_back(name);
   c.insert(c.end(), {"mass", "kinetic_energy", "potential_energy", "max_density_error", "min_pair_distance_over_dp",
-                     "wall_penetrations"});
+                     "wall_penetrations", "mean_density_error", "clumped_fraction", "void_fraction", "voids",
+                     "kernel_sum_spread", "density_noise", "max_speed"});
   return c;
 }
 
@@ -86,8 +88,10 @@ std::vector<double> csv_values(const Row& r) {
   std::vector<double> v = {r.t, static_cast<double>(r.steps), r.dt, static_cast<double>(r.limit),
                            static_cast<double>(r.flow.fluid_particles), static_cast<double>(r.removed)};
   v.insert(v.end(), r.probe.begin(), r.probe.end());
-  v.insert(v.end(), {r.flow.mass, r.flow.kinetic_energy, r.flow.potential_energy, r.flow.max_density_error,
-                     r.flow.min_pair_distance_over_dp, static_cast<double>(r.flow.wall_penetrations)});
+  const FlowDiagnostics& f = r.flow;
+  v.insert(v.end(), {f.mass, f.kinetic_energy, f.potential_energy, f.max_density_error, f.min_pair_distance_over_dp,
+                     static_cast<double>(f.wall_penetrations), f.mean_density_error, f.clumped_fraction, f.void_fraction,
+                     static_cast<double>(f.voids), f.kernel_sum_spread, f.density_noise, f.max_speed});
   return v;
 }
 
@@ -139,9 +143,22 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   Solver solver(store, built.solver);
   const std::unique_ptr<Probe> probe = make_probe(scene);
 
-  std::vector<TankInterior> tanks;
+  FlowMeasureOptions measures;
+  measures.rho0 = scene.solver.eos.rho0;
+  measures.gravity_x = scene.solver.gravity_x;
+  measures.gravity_y = scene.solver.gravity_y;
+  measures.kernel = scene.solver.kernel;
+  const Domain& domain = scene.solver.domain;
+  if (domain.periodic_x) measures.periodicity.lx = domain.x_max - domain.x_min, measures.x_origin = domain.x_min;
+  if (domain.periodic_y) measures.periodicity.ly = domain.y_max - domain.y_min, measures.y_origin = domain.y_min;
   for (const Wall& w : scene.walls)
-    if (const auto* tank = std::get_if<TankWalls>(&w.shape)) tanks.push_back({tank->interior, tank->closed_top});
+    if (const auto* tank = std::get_if<TankWalls>(&w.shape)) measures.tanks.push_back({tank->interior, tank->closed_top});
+  const StabilityCriteria& criteria = scene.stability;
+  measures.clump_distance = criteria.clump_distance;
+  measures.void_gap = criteria.void_gap;
+  // Energy is not conserved by design where walls move or gravity drives along a periodic axis.
+  const bool energy_judged = built.solver.wall_motions.empty() && !(domain.periodic_x && scene.solver.gravity_x != 0.0) &&
+                             !(domain.periodic_y && scene.solver.gravity_y != 0.0);
 
   std::unique_ptr<io::VtkSeriesWriter> vtk;
   std::unique_ptr<io::CsvWriter> csv;
@@ -163,15 +180,31 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   double last_dt = 0.0;
   double particle_steps = 0.0;  // summed per step: splitting, merging and outlets change the count
 
+  std::optional<StabilityVerdict> verdict;  // the first limit the run broke
+  Json::Value warnings(Json::arrayValue);
+  auto energy = [](const Row& r) { return r.flow.kinetic_energy + r.flow.potential_energy; };
   auto record = [&]() {
-    Row row{solver.time(), solver.steps(), last_dt, last_limit,
-            measure_flow(store, solver.neighbours(), scene.solver.eos.rho0, scene.solver.gravity_x,
-                         scene.solver.gravity_y, scene.dp, tanks),
+    Row row{solver.time(), solver.steps(), last_dt, last_limit, measure_flow(store, solver.neighbours(), measures),
             solver.removed_at_outlets() + solver.removed_escaped(),
             probe ? probe->measure(store, solver.time()) : std::vector<double>{}};
     rows.push_back(row);
     if (csv) csv->write_row(csv_values(row));
     if (vtk) vtk->write(store, solver.time());
+    const double e0 = energy(rows.front());
+    std::optional<double> gain;
+    if (energy_judged && e0 != 0.0) gain = (energy(row) - e0) / std::abs(e0);
+    if (!verdict && (verdict = judge_stability(criteria, row.flow, gain, row.t))) {
+      result.stable = false;
+      if (options.progress) std::fprintf(stderr, "%ssph: unstable: %s\n", isatty(STDERR_FILENO) ? "\n" : "", verdict->describe().c_str());
+    }
+    if (warnings.empty() && row.flow.mean_density_error > criteria.warn_mean_density_error) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "weak compressibility violated: mean density error %.3g > %.3g at t = %.4g s (c0 too small?)",
+                    row.flow.mean_density_error, criteria.warn_mean_density_error, row.t);
+      warnings.append(text);
+      if (options.progress) std::fprintf(stderr, "%ssph: warning: %s\n", isatty(STDERR_FILENO) ? "\n" : "", text);
+    }
   };
   OutputSchedule schedule(scene);
   auto draw_pictures = [&]() {
@@ -196,8 +229,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   Clock::time_point last_progress = start;
   record();
   draw_pictures();
+  auto stopped_unstable = [&] { return verdict && criteria.stop_when_unstable; };
   try {
-    while (!schedule.reached_end(solver.time())) {
+    if (stopped_unstable()) result.diagnosis = "unstable at the start: " + verdict->describe();
+    while (!stopped_unstable() && !schedule.reached_end(solver.time())) {
       if (options.stop_requested && options.stop_requested->load()) {
         result.interrupted = true;
         result.diagnosis = "interrupted at t = " + std::to_string(solver.time()) + " s";
@@ -210,6 +245,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       ++limit_counts[step.limit];
       if (schedule.is_output(solver.time())) record();
       draw_pictures();
+      if (stopped_unstable()) {
+        result.diagnosis = "unstable: " + verdict->describe();
+        break;
+      }
       const Clock::time_point now = Clock::now();
       if (options.progress && now - last_progress > std::chrono::milliseconds(terminal ? 500 : 10000)) {
         print_progress(solver, scene, store.size(), step.limit, step.dt, std::chrono::duration<double>(now - start).count(),
@@ -221,7 +260,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     result.stable = false;
     result.diagnosis = e.what();
     record();  // the state that failed the check, for a look in ParaView
-
   }
   const double wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (options.progress) {
@@ -257,21 +295,56 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["interrupted"] = result.interrupted;
   s["diagnosis"] = result.diagnosis;
 
-  // Stability measures over the whole run (the Fig. 3 comparison).
+  // Stability measures over the whole run (the Fig. 3 comparison): each one's worst output time.
   Json::Value& st = s["stability"];
-  double max_density_error = 0.0, min_distance = std::numeric_limits<double>::infinity();
-  std::size_t penetrations = 0;
+  FlowDiagnostics worst;
+  worst.min_pair_distance_over_dp = std::numeric_limits<double>::infinity();
   for (const Row& r : rows) {
-    max_density_error = std::max(max_density_error, r.flow.max_density_error);
-    if (std::isfinite(r.flow.min_pair_distance_over_dp)) min_distance = std::min(min_distance, r.flow.min_pair_distance_over_dp);
-    penetrations = std::max(penetrations, r.flow.wall_penetrations);
+    const FlowDiagnostics& f = r.flow;
+    worst.max_density_error = std::max(worst.max_density_error, f.max_density_error);
+    worst.mean_density_error = std::max(worst.mean_density_error, f.mean_density_error);
+    if (std::isfinite(f.min_pair_distance_over_dp))
+      worst.min_pair_distance_over_dp = std::min(worst.min_pair_distance_over_dp, f.min_pair_distance_over_dp);
+    worst.wall_penetrations = std::max(worst.wall_penetrations, f.wall_penetrations);
+    worst.clumped_fraction = std::max(worst.clumped_fraction, f.clumped_fraction);
+    worst.void_fraction = std::max(worst.void_fraction, f.void_fraction);
+    worst.kernel_sum_spread = std::max(worst.kernel_sum_spread, f.kernel_sum_spread);
+    worst.density_noise = std::max(worst.density_noise, f.density_noise);
   }
-  st["max_density_error"] = max_density_error;
-  st["min_pair_distance_over_dp"] = std::isfinite(min_distance) ? min_distance : 0.0;
-  st["max_wall_penetrations"] = static_cast<Json::UInt64>(penetrations);
-  const double e0 = rows.front().flow.kinetic_energy + rows.front().flow.potential_energy;
-  const double e1 = rows.back().flow.kinetic_energy + rows.back().flow.potential_energy;
+  st["max_density_error"] = worst.max_density_error;
+  st["max_mean_density_error"] = worst.mean_density_error;
+  st["min_pair_distance_over_dp"] = std::isfinite(worst.min_pair_distance_over_dp) ? worst.min_pair_distance_over_dp : 0.0;
+  st["max_wall_penetrations"] = static_cast<Json::UInt64>(worst.wall_penetrations);
+  st["max_clumped_fraction"] = worst.clumped_fraction;
+  st["max_void_fraction"] = worst.void_fraction;
+  st["max_kernel_sum_spread"] = worst.kernel_sum_spread;
+  st["max_density_noise"] = worst.density_noise;
+  const double e0 = energy(rows.front()), e1 = energy(rows.back());
   st["energy_change_over_initial_potential"] = e0 != 0.0 ? (e1 - e0) / std::abs(e0) : 0.0;
+  // The least-squares slope of (E - E0) / |E0| against t [1/s].
+  double st_sum = 0.0, t_sum = 0.0, tt_sum = 0.0, te_sum = 0.0;
+  for (const Row& r : rows) {
+    const double g = e0 != 0.0 ? (energy(r) - e0) / std::abs(e0) : 0.0;
+    st_sum += g, t_sum += r.t, tt_sum += r.t * r.t, te_sum += r.t * g;
+  }
+  const double count = static_cast<double>(rows.size()), det = count * tt_sum - t_sum * t_sum;
+  st["energy_drift_per_second"] = det > 0.0 ? (count * te_sum - t_sum * st_sum) / det : 0.0;
+  st["energy_judged"] = energy_judged;
+  st["on_unstable"] = criteria.stop_when_unstable ? "stop" : "continue";
+  if (verdict) {
+    Json::Value& v = s["instability"];
+    v["measure"] = verdict->measure;
+    v["value"] = verdict->value;
+    v["limit"] = verdict->limit;
+    v["t"] = verdict->t;
+    if (verdict->where.known()) {
+      v["particle_id"] = static_cast<Json::UInt64>(verdict->where.id);
+      v["x"] = verdict->where.x;
+      v["y"] = verdict->where.y;
+    }
+    v["text"] = verdict->describe();
+  }
+  s["warnings"] = warnings;
   // Fluid mass now plus what left through outlets, against the start: zero to round-off.
   st["mass_change"] = rows.back().flow.mass + solver.removed_mass() - rows.front().flow.mass;
   if (scene.solver.refinement) {

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "sph/diagnostics/stability_criteria.hpp"
 #include "sph/geometry/lattice.hpp"
 #include "sph/geometry/shapes.hpp"
 #include "sph/particles/particle_store.hpp"
@@ -103,6 +104,7 @@ struct Scene {
   double end_time = 1.0;
   OutputOptions output;
   Analysis analysis;
+  StabilityCriteria stability;
 };
 
 // Whether p is inside the region (its shape, outside its holes), and the region's lattice points.

@@ -348,6 +348,35 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
   }
 }
 
+// The limits that judge a run (stability_criteria.hpp): a mapping, every key optional.
+void read_stability_criteria(const SceneSection& top, Scene& scene) {
+  if (!top.has("stability")) return;
+  if (!top.has_mapping("stability")) top.fail("stability", "expected a mapping of limits (docs/scenes.md#stability)");
+  const SceneSection st = top.section("stability");
+  StabilityCriteria& c = scene.stability;
+  c.stop_when_unstable = st.choice("on_unstable", {"continue", "stop"}, "continue") == "stop";
+  auto positive = [&](const char* key, double fallback) {
+    const double v = st.number(key, fallback);
+    if (!(v > 0.0)) st.fail(key, "must be > 0");
+    return v;
+  };
+  c.max_density_error = positive("max_density_error", c.max_density_error);
+  const int penetrations = st.integer("max_wall_penetrations", 0);
+  if (penetrations < 0) st.fail("max_wall_penetrations", "must be >= 0");
+  c.max_wall_penetrations = static_cast<std::size_t>(penetrations);
+  c.max_energy_gain = positive("max_energy_gain", c.max_energy_gain);
+  c.clump_distance = positive("clump_distance", c.clump_distance);
+  if (c.clump_distance >= 1.0) st.fail("clump_distance", "must be < 1 (a fraction of the pair's spacing)");
+  c.max_clumped_fraction = positive("max_clumped_fraction", c.max_clumped_fraction);
+  c.void_gap = st.number("void_gap", c.void_gap);
+  if (!(c.void_gap > 1.5)) st.fail("void_gap", "must be > 1.5 spacings (a square lattice has empty discs of 1.41)");
+  c.max_void_fraction = positive("max_void_fraction", c.max_void_fraction);
+  c.max_kernel_sum_spread = positive("max_kernel_sum_spread", c.max_kernel_sum_spread);
+  c.max_density_noise = positive("max_density_noise", c.max_density_noise);
+  c.warn_mean_density_error = positive("warn_mean_density_error", c.warn_mean_density_error);
+  st.finish();
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
@@ -411,6 +440,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
 
   scene.end_time = top.number("end_time", 1.0);
   require(scene.end_time >= 0.0, top, "end_time", "must be >= 0, got " + std::to_string(scene.end_time));
+  read_stability_criteria(top, scene);
   scene.output.interval = top.number("output_interval", 0.01);
   require(scene.output.interval > 0.0, top, "output_interval", "must be > 0");
   scene.output.vtk = top.choice("vtk", {"on", "off"}, "on") == "on";

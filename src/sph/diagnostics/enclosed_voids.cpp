@@ -1,0 +1,176 @@
+#include "sph/diagnostics/enclosed_voids.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+namespace sph {
+
+namespace {
+
+enum Cell : std::uint8_t { free_cell, claimed, outside, enclosed };
+
+// The cell grid, with wrapping on periodic axes.
+struct Grid {
+  double x0, y0, cx, cy;  // origin, cell sizes
+  long nx, ny;
+  bool wrap_x, wrap_y;
+
+  std::size_t index(long i, long j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i); }
+  // Whether (i, j) names a cell, wrapping it onto the grid on a periodic axis.
+  bool resolve(long& i, long& j) const {
+    if (wrap_x) i = ((i % nx) + nx) % nx;
+    if (wrap_y) j = ((j % ny) + ny) % ny;
+    return i >= 0 && i < nx && j >= 0 && j < ny;
+  }
+  // Calls f(index) for every cell whose centre is within r of (x, y).
+  template <class F>
+  void for_cells_within(double x, double y, double r, F&& f) const {
+    const long i0 = static_cast<long>(std::floor((x - r - x0) / cx)), i1 = static_cast<long>(std::floor((x + r - x0) / cx));
+    const long j0 = static_cast<long>(std::floor((y - r - y0) / cy)), j1 = static_cast<long>(std::floor((y + r - y0) / cy));
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const double dx = x0 + (static_cast<double>(i) + 0.5) * cx - x, dy = y0 + (static_cast<double>(j) + 0.5) * cy - y;
+        long a = i, b = j;
+        if (dx * dx + dy * dy <= r * r && resolve(a, b)) f(index(a, b));
+      }
+  }
+};
+
+}  // namespace
+
+VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Periodicity periodicity, double x_origin,
+                            double y_origin) {
+  VoidMap map;
+  const std::size_t n = s.size();
+  map.borders_outside.assign(n, 0);
+  map.borders_void.assign(n, 0);
+  map.depth.assign(n, 0.0);
+  double s_min = std::numeric_limits<double>::infinity(), s_max = 0.0;
+  double xa = s_min, xb = -s_min, ya = s_min, yb = -s_min;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double spacing = particle_spacing(s.m[i], rho0);
+    if (s.kind[i] == ParticleKind::fluid) s_min = std::min(s_min, spacing);
+    s_max = std::max(s_max, spacing);
+    xa = std::min(xa, s.x[i]), xb = std::max(xb, s.x[i]), ya = std::min(ya, s.y[i]), yb = std::max(yb, s.y[i]);
+  }
+  if (!std::isfinite(s_min)) return map;
+
+  // Cells of half the finest spacing, coarser if the grid would pass 4e7 cells (a tiny daughter
+  // in a huge domain); a periodic axis spans its length [origin, origin + length) exactly.
+  const double margin = gap * s_max + 2.0 * s_min;
+  const bool wrap_x = periodicity.lx > 0.0, wrap_y = periodicity.ly > 0.0;
+  const double x0 = wrap_x ? x_origin : xa - margin, y0 = wrap_y ? y_origin : ya - margin;
+  const double width = wrap_x ? periodicity.lx : xb - xa + 2.0 * margin;
+  const double height = wrap_y ? periodicity.ly : yb - ya + 2.0 * margin;
+  const double c = std::max(0.5 * s_min, std::sqrt(width * height / 4e7));
+  const long nx = std::max(1L, std::lround(std::ceil(width / c))), ny = std::max(1L, std::lround(std::ceil(height / c)));
+  const Grid g{x0, y0, wrap_x ? width / static_cast<double>(nx) : c, wrap_y ? height / static_cast<double>(ny) : c,
+               nx, ny, wrap_x, wrap_y};
+
+  std::vector<std::uint8_t> cell(static_cast<std::size_t>(g.nx * g.ny), free_cell), near_wall(cell.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = 0.5 * gap * particle_spacing(s.m[i], rho0);
+    if (s.kind[i] == ParticleKind::fluid)
+      g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) { cell[k] = claimed; });
+    else
+      g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) { near_wall[k] = 1; });
+  }
+
+  // Marks every free cell 4-connected to the queued ones; returns how many it marked.
+  std::deque<std::size_t> queue;
+  auto flood = [&](Cell mark, std::vector<std::size_t>* members) {
+    std::size_t count = 0;
+    while (!queue.empty()) {
+      const std::size_t k = queue.front();
+      queue.pop_front();
+      ++count;
+      if (members) members->push_back(k);
+      const long i = static_cast<long>(k % static_cast<std::size_t>(g.nx)), j = static_cast<long>(k / static_cast<std::size_t>(g.nx));
+      for (const auto& [di, dj] : {std::pair{1L, 0L}, {-1L, 0L}, {0L, 1L}, {0L, -1L}}) {
+        long a = i + di, b = j + dj;
+        if (!g.resolve(a, b)) continue;
+        const std::size_t m = g.index(a, b);
+        if (cell[m] == free_cell) {
+          cell[m] = mark;
+          queue.push_back(m);
+        }
+      }
+    }
+    return count;
+  };
+
+  // The outside: free cells reached from the border (non-periodic axes) or from a wall.
+  for (std::size_t k = 0; k < cell.size(); ++k) {
+    const long i = static_cast<long>(k % static_cast<std::size_t>(g.nx)), j = static_cast<long>(k / static_cast<std::size_t>(g.nx));
+    const bool border = (!g.wrap_x && (i == 0 || i == g.nx - 1)) || (!g.wrap_y && (j == 0 || j == g.ny - 1));
+    if ((border || near_wall[k]) && cell[k] == free_cell) {
+      cell[k] = outside;
+      queue.push_back(k);
+    }
+  }
+  flood(outside, nullptr);
+
+  // What is left free is enclosed: label each void, keep its area in cells.
+  std::vector<std::uint32_t> region(cell.size(), 0);
+  std::vector<std::size_t> region_cells{0}, members;
+  for (std::size_t k = 0; k < cell.size(); ++k) {
+    if (cell[k] != free_cell) continue;
+    cell[k] = enclosed;
+    queue.push_back(k);
+    members.clear();
+    region_cells.push_back(flood(enclosed, &members));
+    for (const std::size_t q : members) region[q] = static_cast<std::uint32_t>(region_cells.size() - 1);
+  }
+  map.void_regions = region_cells.size() - 1;
+
+  // Depth below the outside: a chamfer distance (straight and diagonal steps, within 8 % of the
+  // Euclidean; two sweeps, repeated so that a wrapped axis carries distances across its seam).
+  std::vector<double> depth(cell.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < cell.size(); ++k)
+    if (cell[k] == outside) depth[k] = 0.0;
+  const double diagonal = std::hypot(g.cx, g.cy);
+  auto relax = [&](long i, long j, long di, long dj, double w) {
+    long a = i + di, b = j + dj;
+    if (!g.resolve(a, b)) return;
+    double& d = depth[g.index(i, j)];
+    d = std::min(d, depth[g.index(a, b)] + w);
+  };
+  for (int repeat = 0; repeat < (g.wrap_x || g.wrap_y ? 2 : 1); ++repeat) {
+    for (long j = 0; j < g.ny; ++j)
+      for (long i = 0; i < g.nx; ++i) {
+        relax(i, j, -1, 0, g.cx), relax(i, j, 0, -1, g.cy);
+        relax(i, j, -1, -1, diagonal), relax(i, j, 1, -1, diagonal);
+      }
+    for (long j = g.ny - 1; j >= 0; --j)
+      for (long i = g.nx - 1; i >= 0; --i) {
+        relax(i, j, 1, 0, g.cx), relax(i, j, 0, 1, g.cy);
+        relax(i, j, 1, 1, diagonal), relax(i, j, -1, 1, diagonal);
+      }
+  }
+
+  std::size_t largest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] != ParticleKind::fluid) continue;
+    const double r = 0.5 * gap * particle_spacing(s.m[i], rho0) + std::max(g.cx, g.cy);
+    std::size_t best = 0;
+    g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) {
+      if (cell[k] == outside) map.borders_outside[i] = 1;
+      if (cell[k] == enclosed) {
+        map.borders_void[i] = 1;
+        if (region_cells[region[k]] > region_cells[best]) best = region[k];
+      }
+    });
+    if (best != 0 && region_cells[best] > largest) {
+      largest = region_cells[best];
+      map.largest_void_particle = i;
+    }
+    long a = static_cast<long>(std::floor((s.x[i] - g.x0) / g.cx)), b = static_cast<long>(std::floor((s.y[i] - g.y0) / g.cy));
+    map.depth[i] = g.resolve(a, b) ? depth[g.index(a, b)] : 0.0;
+  }
+  map.largest_void_area = static_cast<double>(largest) * g.cx * g.cy;
+  return map;
+}
+
+}  // namespace sph
