@@ -32,6 +32,7 @@ add_library(sph2d
   sph/runner/probes.cpp
   sph/runner/report.cpp
   sph/runner/split_error_map.cpp
+  sph/runner/study.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp

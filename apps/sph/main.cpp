@@ -6,8 +6,11 @@
 //   sph init SCENE > my_case.yaml
 //   sph compare RUN_DIR... [--picture pressure_t0.400.png --out side_by_side.png]
 //   sph split-error --kernel K [--out DIR]
+//   sph study SCENE --sweep key=v1,v2 [--sweep ...] [--set key=value ...] [--out DIR]
+//   sph study STUDY.yaml                (docs/studies/: a study described in a file)
 
 #include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
 #include <omp.h>
 
 #include <atomic>
@@ -21,6 +24,7 @@
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/runner/split_error_map.hpp"
+#include "sph/runner/study.hpp"
 #include "sph/scene/builtin_scenes.hpp"
 
 namespace {
@@ -28,26 +32,9 @@ namespace {
 std::atomic<bool> stop_requested{false};
 void request_stop(int) { stop_requested = true; }
 
-struct SceneText {
-  std::string yaml, source;
-};
-
-// SCENE is a file if one exists at that path, else the name of a built-in scene.
-SceneText load_scene_text(const std::string& scene) {
-  if (std::filesystem::is_regular_file(scene)) {
-    std::ifstream in(scene);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in) throw sph::SceneError(scene + ": cannot read the file");
-    return {text.str(), scene};
-  }
-  if (auto builtin = sph::find_builtin_scene(scene)) return {std::string(builtin->yaml), std::string(builtin->name)};
-  throw sph::SceneError("'" + scene + "' is neither a scene file nor a built-in scene (sph scenes lists them)");
-}
-
 int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
         bool quiet) {
-  const SceneText text = load_scene_text(scene_name);
+  const sph::SceneText text = sph::load_scene_text(scene_name);
   const sph::Scene scene = sph::parse_scene(text.yaml, text.source, sets);
   if (threads > 0) omp_set_num_threads(threads);
   const std::filesystem::path dir = out.empty() ? std::filesystem::path("out") / scene.name : out;
@@ -66,6 +53,7 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
                static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
                s["wall_seconds"].asDouble(), s["particle_steps_per_second"].asDouble());
   if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
+  else if (s.isMember("instability")) std::fprintf(stderr, "sph: flagged: %s\n", s["instability"]["text"].asCString());
   const Json::Value& v = s["validation"];
   if (v.isMember("front_vs_T")) {
     std::fprintf(stderr,
@@ -128,6 +116,19 @@ int main(int argc, char** argv) {
   split_cmd->add_option("--out", split_out, "where the CSV and the PNG map go (default: out/split_error)");
   split_cmd->add_option("--h-over-dp", split_h_over_dp, "h / dp of the parent (default: 1.3)")->check(CLI::PositiveNumber);
 
+  std::string study_source;
+  std::vector<std::string> study_sweeps, study_errors;
+  std::string study_curve_over = "resolution";
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "run the product of sweeps over scene keys and tabulate and plot error against run time");
+  study_cmd->add_option("scene", study_source, "a scene (file or built-in name) or a study file (docs/studies/)")->required();
+  study_cmd->add_option("--sweep", study_sweeps, "key=v1,v2,...: one axis of the study (repeatable)");
+  study_cmd->add_option("--set", sets, "override a scene key in every run");
+  study_cmd->add_option("--out", out, "the study's folder (default: out/studies/<scene>)");
+  study_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  study_cmd->add_option("--curve-over", study_curve_over, "the axis each curve of the plot runs over (default: resolution)");
+  study_cmd->add_option("--error", study_errors, "a validation number to plot (dotted path; repeatable)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run_cmd) return run(scene, out, threads, sets, quiet);
@@ -159,6 +160,29 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sph: wrote %s/split_error_%s.csv, _optimum.csv and .png\n", split_out.c_str(),
                    split_kernel.c_str());
       return 0;
+    }
+    if (*study_cmd) {
+      sph::Study study;
+      const bool is_file = std::filesystem::is_regular_file(study_source);
+      if (is_file && YAML::LoadFile(study_source)["scene"]) {
+        study = sph::read_study_file(study_source);
+      } else {
+        study.scene = study_source;
+        study.out = std::filesystem::path("out/studies") / std::filesystem::path(study_source).stem();
+        study.curve_over = study_curve_over;
+      }
+      for (const std::string& sweep : study_sweeps) study.axes.push_back(sph::parse_sweep(sweep));
+      study.sets.insert(study.sets.end(), sets.begin(), sets.end());
+      if (!study_errors.empty()) study.errors = study_errors;
+      if (!out.empty()) study.out = out;
+      if (threads > 0) omp_set_num_threads(threads);
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
+      const sph::StudyOutcome o = sph::run_study(study, &stop_requested);
+      std::fprintf(stderr, "sph study: %zu ran, %zu finished before, %zu failed%s; %s/study.csv%s\n", o.ran, o.skipped,
+                   o.failed, o.interrupted ? ", interrupted (the same command continues it)" : "", study.out.c_str(),
+                   o.plotted ? ", error_vs_runtime.png" : " (no plot: no validation numbers, or gnuplot missing)");
+      return o.interrupted ? 130 : 0;
     }
     if (*init_cmd) {
       const auto s = sph::find_builtin_scene(init_scene);

@@ -14,18 +14,6 @@ namespace sph {
 
 namespace {
 
-Json::Value read_summary(const std::filesystem::path& run) {
-  const std::filesystem::path file = run / "summary.json";
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string() + " (not a finished run?)");
-  Json::Value summary;
-  Json::CharReaderBuilder builder;
-  std::string errors;
-  if (!Json::parseFromStream(builder, in, &summary, &errors))
-    throw std::runtime_error(file.string() + ": not valid JSON: " + errors);
-  return summary;
-}
-
 std::string number(const Json::Value& v, const char* format) {
   if (!v.isNumeric()) return "-";
   char buffer[64];
@@ -46,6 +34,18 @@ std::string error_norms(const Json::Value& validation) {
 }
 
 }  // namespace
+
+Json::Value read_summary(const std::filesystem::path& run) {
+  const std::filesystem::path file = run / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string() + " (not a finished run?)");
+  Json::Value summary;
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  if (!Json::parseFromStream(builder, in, &summary, &errors))
+    throw std::runtime_error(file.string() + ": not valid JSON: " + errors);
+  return summary;
+}
 
 std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
   std::ostringstream table;

@@ -2,11 +2,16 @@
 // Comparing finished runs (sph compare): a Markdown table of their summary.json numbers, and
 // their pictures laid side by side.
 
+#include <json/value.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace sph {
+
+// A run's summary.json; std::runtime_error naming the file if it is missing or not JSON.
+Json::Value read_summary(const std::filesystem::path& run);
 
 // One row per run directory: configuration, stability measures, validation numbers (the dam
 // break's against Martin & Moyce, a benchmark's error norms), speed.

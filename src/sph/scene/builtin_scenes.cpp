@@ -1,5 +1,11 @@
 #include "sph/scene/builtin_scenes.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sph/scene/scene.hpp"
+
 namespace sph {
 
 namespace {
@@ -211,6 +217,18 @@ std::optional<BuiltinScene> find_builtin_scene(std::string_view name) {
   for (const BuiltinScene& s : scenes)
     if (s.name == name) return s;
   return std::nullopt;
+}
+
+SceneText load_scene_text(const std::string& scene) {
+  if (std::filesystem::is_regular_file(scene)) {
+    std::ifstream in(scene);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) throw SceneError(scene + ": cannot read the file");
+    return {text.str(), scene};
+  }
+  if (auto builtin = find_builtin_scene(scene)) return {std::string(builtin->yaml), std::string(builtin->name)};
+  throw SceneError("'" + scene + "' is neither a scene file nor a built-in scene (sph scenes lists them)");
 }
 
 }  // namespace sph

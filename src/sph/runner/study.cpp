@@ -1,0 +1,375 @@
+#include "sph/runner/study.hpp"
+
+#include <json/value.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sph/io/file_output.hpp"
+#include "sph/runner/report.hpp"
+#include "sph/runner/run.hpp"
+#include "sph/scene/builtin_scenes.hpp"
+#include "sph/scene/scene.hpp"
+
+namespace sph {
+
+namespace {
+
+// Splits at commas outside brackets and braces ("[0, 1],2" -> "[0, 1]", "2").
+std::vector<std::string> split_values(const std::string& text) {
+  std::vector<std::string> out;
+  std::string current;
+  int depth = 0;
+  for (const char c : text) {
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (c == ',' && depth == 0) {
+      out.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  out.push_back(current);
+  return out;
+}
+
+// A folder name from labels: letters, digits, '.', '-' kept, anything else '-'.
+std::string folder_part(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '-';
+  return out;
+}
+
+// One run of the product: its label per axis and its overrides.
+struct StudyPoint {
+  std::vector<std::string> labels;
+  std::vector<std::string> sets;
+  std::string folder;
+};
+
+std::vector<StudyPoint> product(const Study& study) {
+  std::vector<StudyPoint> points{{}};
+  for (const StudyAxis& axis : study.axes) {
+    std::vector<StudyPoint> next;
+    for (const StudyPoint& p : points)
+      for (const auto& [label, sets] : axis.values) {
+        StudyPoint q = p;
+        q.labels.push_back(label);
+        q.sets.insert(q.sets.end(), sets.begin(), sets.end());
+        if (!q.folder.empty()) q.folder += '_';
+        q.folder.append(folder_part(axis.name)).append("-").append(folder_part(label));
+        next.push_back(std::move(q));
+      }
+    points = std::move(next);
+  }
+  if (study.axes.empty()) points.front().folder = "run";
+  return points;
+}
+
+// Every number (and truth value) under `v`, by dotted path.
+void flatten(const Json::Value& v, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  if (v.isObject()) {
+    for (const std::string& name : v.getMemberNames()) flatten(v[name], prefix.empty() ? name : prefix + "." + name, out);
+  } else if (v.isBool()) {
+    out.emplace_back(prefix, v.asBool() ? "1" : "0");
+  } else if (v.isNumeric()) {
+    out.emplace_back(prefix, io::format_double(v.asDouble()));
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+const Json::Value* find_path(const Json::Value& root, const std::string& dotted) {
+  const Json::Value* v = &root;
+  std::stringstream parts(dotted);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    if (!v->isObject() || !v->isMember(part)) return nullptr;
+    v = &(*v)[part];
+  }
+  return v;
+}
+
+// The errors a study plots when it names none: the dam break's front RMS after the best delay and
+// without it; an analytic benchmark's final error norms.
+std::vector<std::string> default_errors(const Json::Value& validation) {
+  if (validation.isMember("front_vs_T_best_delay")) return {"front_vs_T_best_delay.rms", "front_vs_T.rms"};
+  std::vector<std::string> errors;
+  for (const std::string& name : validation.getMemberNames())
+    if (validation[name].isObject() && validation[name].isMember("final")) errors.push_back(name + ".final");
+  return errors;
+}
+
+struct RunRecord {
+  StudyPoint point;
+  Json::Value summary;  // null when the run failed before it wrote one
+  std::string failure;
+};
+
+void write_table(const Study& study, const std::vector<RunRecord>& records) {
+  std::vector<std::string> columns{"run"};
+  for (const StudyAxis& a : study.axes) columns.push_back(a.name);
+  const std::vector<std::string> fixed{"fluid_particles", "wall_particles", "steps", "sim_time", "wall_seconds",
+                                       "particle_steps_per_second", "threads", "stable", "instability", "diagnosis"};
+  columns.insert(columns.end(), fixed.begin(), fixed.end());
+  std::vector<std::map<std::string, std::string>> rows;
+  for (const RunRecord& r : records) {
+    std::map<std::string, std::string> row{{"run", r.point.folder}};
+    for (std::size_t k = 0; k < study.axes.size(); ++k) row[study.axes[k].name] = r.point.labels[k];
+    if (!r.failure.empty()) {
+      row["stable"] = "0";
+      row["diagnosis"] = r.failure;
+    }
+    if (!r.summary.isNull()) {
+      std::vector<std::pair<std::string, std::string>> values;
+      for (const char* key : {"fluid_particles", "wall_particles", "steps", "sim_time", "wall_seconds",
+                              "particle_steps_per_second", "threads", "stable"})
+        flatten(r.summary[key], key, values);
+      row["instability"] = r.summary["instability"]["text"].asString();
+      row["diagnosis"] = r.summary["diagnosis"].asString();
+      flatten(r.summary["validation"], "validation", values);
+      flatten(r.summary["stability"], "stability", values);
+      for (const auto& [name, value] : values) {
+        row[name] = value;
+        if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  std::string text;
+  for (std::size_t c = 0; c < columns.size(); ++c) text += (c ? "," : "") + csv_field(columns[c]);
+  text += "\n";
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto it = row.find(columns[c]);
+      text += (c ? "," : "") + (it == row.end() ? std::string() : csv_field(it->second));
+    }
+    text += "\n";
+  }
+  io::write_file_atomic(study.out / "study.csv", text);
+}
+
+// error_vs_runtime.dat (a block per configuration, over the curve axis), .gp, and the PNG when
+// gnuplot is there.
+bool write_plot(const Study& study, const std::vector<RunRecord>& records) {
+  std::vector<std::string> errors = study.errors;
+  for (const RunRecord& r : records)
+    if (errors.empty() && r.summary.isMember("validation")) errors = default_errors(r.summary["validation"]);
+  if (errors.empty()) return false;
+  const auto curve_axis = std::find_if(study.axes.begin(), study.axes.end(), [&](const StudyAxis& a) { return a.name == study.curve_over; });
+  const std::size_t curve_index = static_cast<std::size_t>(curve_axis - study.axes.begin());
+  // Configurations: the labels of every other axis, in the order they first appear.
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<const RunRecord*>> curves;
+  for (const RunRecord& r : records) {
+    std::string name;
+    for (std::size_t k = 0; k < r.point.labels.size(); ++k)
+      if (k != curve_index) name += (name.empty() ? "" : " ") + r.point.labels[k];
+    if (name.empty()) name = "runs";
+    if (!curves.count(name)) names.push_back(name);
+    curves[name].push_back(&r);
+  }
+  auto point = [&](const RunRecord& r, std::string& line) {
+    if (r.summary.isNull()) return false;
+    line = io::format_double(r.summary["wall_seconds"].asDouble());
+    bool any = false;
+    for (const std::string& e : errors) {
+      const Json::Value* v = find_path(r.summary["validation"], e);
+      const bool ok = v && v->isNumeric() && v->asDouble() > 0.0;
+      line.append(",").append(ok ? io::format_double(v->asDouble()) : std::string("NaN"));
+      any = any || ok;
+    }
+    return any;
+  };
+  std::string data, unstable = "# wall_seconds," + errors.front() + "\n", line;
+  std::vector<std::string> plotted;
+  for (const std::string& name : names) {
+    std::string block;
+    for (const RunRecord* r : curves[name])
+      if (point(*r, line)) {
+        block += line + "\n";
+        if (!r->summary["stable"].asBool()) unstable += line + "\n";
+      }
+    if (block.empty()) continue;
+    data += "# " + name + "\n" + block + "\n\n";
+    plotted.push_back(name);
+  }
+  if (plotted.empty()) return false;
+  io::write_file_atomic(study.out / "error_vs_runtime.dat", data);
+  const bool any_unstable = unstable.find('\n') + 1 < unstable.size();
+  if (any_unstable) io::write_file_atomic(study.out / "error_vs_runtime_unstable.dat", unstable);
+  std::string gp = "# Drawn by sph study; rerun with: gnuplot error_vs_runtime.gp (in this folder)\n"
+                   "set terminal pngcairo size " + std::to_string(700 * errors.size() + 300) + ",650 font ',10' noenhanced\n"
+                   "set output 'error_vs_runtime.png'\nset datafile separator ','\nset logscale xy\nset grid\n"
+                   "set key outside right top font ',8'\nset xlabel 'wall seconds'\n"
+                   "set multiplot layout 1," + std::to_string(errors.size()) + "\n";
+  for (std::size_t e = 0; e < errors.size(); ++e) {
+    gp += "set title 'validation." + errors[e] + " against wall time" +
+          (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over) + "'\n";
+    gp += "set ylabel '" + errors[e] + "'\nplot ";
+    for (std::size_t c = 0; c < plotted.size(); ++c)
+      gp += "'error_vs_runtime.dat' index " + std::to_string(c) + " using 1:" + std::to_string(e + 2) +
+            " with linespoints lw 1.5 pt 7 ps 0.8 title '" + plotted[c] + "'" + (c + 1 < plotted.size() || any_unstable ? ", " : "\n");
+    if (any_unstable)
+      gp += "'error_vs_runtime_unstable.dat' using 1:" + std::to_string(e + 2) +
+            " with points pt 2 ps 2.5 lw 2 lc rgb 'red' title 'unstable'\n";
+  }
+  gp += "unset multiplot\n";
+  io::write_file_atomic(study.out / "error_vs_runtime.gp", gp);
+  std::string dir = study.out.string(), quoted;
+  for (const char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string command = "command -v gnuplot >/dev/null 2>&1 && cd '" + quoted + "' && gnuplot error_vs_runtime.gp";
+  return std::system(command.c_str()) == 0;
+}
+
+StudyAxis read_axis(const YAML::Node& value, const std::string& name, const std::string& where) {
+  StudyAxis axis{name, {}};
+  auto overrides = [&](const YAML::Node& n, const std::string& label) {
+    std::vector<std::string> sets;
+    if (n.IsScalar()) sets.push_back(n.as<std::string>());
+    else if (n.IsSequence())
+      for (const YAML::Node& s : n) sets.push_back(s.as<std::string>());
+    else if (!n.IsNull())
+      throw SceneError(where + ": sweep." + name + "." + label + ": expected a list of key=value overrides");
+    return sets;
+  };
+  if (value.IsSequence()) {
+    for (const YAML::Node& v : value) axis.values.push_back({v.as<std::string>(), {name + "=" + v.as<std::string>()}});
+  } else if (value.IsMap()) {
+    for (const auto& kv : value) {
+      const std::string label = kv.first.as<std::string>();
+      axis.values.push_back({label, overrides(kv.second, label)});
+    }
+  } else {
+    throw SceneError(where + ": sweep." + name + ": expected a list of values or a mapping of named overrides");
+  }
+  if (axis.values.empty()) throw SceneError(where + ": sweep." + name + ": no values");
+  return axis;
+}
+
+}  // namespace
+
+StudyAxis parse_sweep(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw SceneError("--sweep '" + text + "': expected key=v1,v2,...");
+  StudyAxis axis{text.substr(0, eq), {}};
+  for (const std::string& v : split_values(text.substr(eq + 1))) {
+    if (v.empty()) throw SceneError("--sweep '" + text + "': an empty value");
+    axis.values.push_back({v, {axis.name + "=" + v}});
+  }
+  return axis;
+}
+
+Study read_study_file(const std::filesystem::path& file) {
+  const std::string where = file.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(where);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(where + ": " + e.what());
+  }
+  if (!root.IsMap()) throw SceneError(where + ": expected a mapping (scene, sweep, ...)");
+  Study study;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& v = kv.second;
+    try {
+      if (key == "scene") study.scene = v.as<std::string>();
+      else if (key == "out") study.out = v.as<std::string>();
+      else if (key == "curve_over") study.curve_over = v.IsNull() ? "" : v.as<std::string>();
+      else if (key == "set")
+        for (const YAML::Node& s : v) study.sets.push_back(s.as<std::string>());
+      else if (key == "errors")
+        for (const YAML::Node& s : v) study.errors.push_back(s.as<std::string>());
+      else if (key == "sweep") {
+        if (!v.IsMap()) throw SceneError(where + ": sweep: expected a mapping of axes");
+        for (const auto& axis : v) study.axes.push_back(read_axis(axis.second, axis.first.as<std::string>(), where));
+      } else if (key != "description")
+        throw SceneError(where + ": unknown key '" + key + "' (scene, out, set, sweep, curve_over, errors, description)");
+    } catch (const YAML::Exception& e) {
+      throw SceneError(where + ": " + key + ": " + e.what());
+    }
+  }
+  if (study.scene.empty()) throw SceneError(where + ": scene: missing");
+  if (study.out.empty()) study.out = std::filesystem::path("out/studies") / file.stem();
+  return study;
+}
+
+StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_requested, bool progress) {
+  StudyOutcome outcome;
+  const SceneText text = load_scene_text(study.scene);
+  io::ensure_directory(study.out);
+  const std::vector<StudyPoint> points = product(study);
+  std::vector<RunRecord> records;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const StudyPoint& p = points[k];
+    RunRecord record{p, Json::Value(), ""};
+    const std::filesystem::path dir = study.out / p.folder;
+    std::vector<std::string> sets = study.sets;
+    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    std::string overrides;  // kept with the run: a folder made with other overrides is run again
+    for (const std::string& set : sets) overrides += set + "\n";
+    if (std::filesystem::is_regular_file(dir / "summary.json") && read_text(dir / "study_overrides.txt") == overrides) {
+      try {
+        record.summary = read_summary(dir);
+      } catch (const std::exception&) {
+      }
+      if (!record.summary.isNull() && !record.summary["interrupted"].asBool()) {
+        ++outcome.skipped;
+        records.push_back(std::move(record));
+        continue;
+      }
+      record.summary = Json::Value();
+    }
+    if (outcome.interrupted) continue;  // the rest is for the next call
+    if (progress) std::fprintf(stderr, "sph study: [%zu/%zu] %s\n", k + 1, points.size(), p.folder.c_str());
+    try {
+      std::filesystem::remove_all(dir);  // an interrupted run's frames would mix with the new ones
+      const Scene scene = parse_scene(text.yaml, text.source, sets);
+      const RunResult result = run_scene(scene, {dir, true, false, stop_requested});
+      record.summary = result.summary;
+      io::write_file_atomic(dir / "study_overrides.txt", overrides);
+      if (result.interrupted) {
+        outcome.interrupted = true;
+        record.summary = Json::Value();
+        record.failure = "interrupted";
+      } else {
+        ++outcome.ran;
+      }
+      if (progress && !result.interrupted)
+        std::fprintf(stderr, "sph study:   %s, %.1f s%s%s\n", result.stable ? "stable" : "UNSTABLE",
+                     result.summary["wall_seconds"].asDouble(), result.stable ? "" : ": ",
+                     result.stable ? "" : (result.diagnosis.empty() ? result.summary["instability"]["text"].asString() : result.diagnosis).c_str());
+    } catch (const std::exception& e) {
+      ++outcome.failed;
+      record.failure = e.what();
+      if (progress) std::fprintf(stderr, "sph study:   failed: %s\n", e.what());
+    }
+    records.push_back(std::move(record));
+  }
+  write_table(study, records);
+  outcome.plotted = write_plot(study, records);
+  return outcome;
+}
+
+}  // namespace sph
