@@ -36,6 +36,9 @@ struct FluidRegion {
   InitialPressure pressure = InitialPressure::hydrostatic;
   std::optional<Expression> pressure_field;  // of x and y, when pressure is a field
   double surface_y = 0.0;                    // hydrostatic: height of the free surface
+  // Each particle moved off its lattice point by up to jitter dp on each axis (uniform,
+  // deterministic): a disordered start for stability tests.
+  double jitter = 0.0;
 };
 
 struct TankWalls {

@@ -1,6 +1,7 @@
 // build_scene: Scene -> particles (and the solver options that refer to them).
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "sph/scene/scene.hpp"
 
@@ -30,6 +31,12 @@ bool region_contains(const FluidRegion& region, Point p) {
 std::vector<Point> fill_region(const FluidRegion& region, double dp) {
   std::vector<Point> points = fill_shape(region.shape, dp, region.lattice);
   std::erase_if(points, [&](Point p) { return !region_contains(region, p); });
+  if (region.jitter > 0.0) {
+    // The same offsets on every platform: 53 bits of mt19937_64 to [-1, 1), not a std distribution.
+    std::mt19937_64 rng(12345);
+    auto offset = [&] { return region.jitter * dp * (static_cast<double>(rng() >> 11) * 0x1.0p-52 - 1.0); };
+    for (Point& p : points) p.x += offset(), p.y += offset();
+  }
   return points;
 }
 

@@ -1,6 +1,7 @@
 // parse_scene: YAML text + --set overrides -> a checked Scene. The schema is the order of the reads
 // below; docs/scenes.md describes it for users.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -157,6 +158,8 @@ FluidRegion read_fluid(const SceneSection& f) {
   }
   region.lattice = f.choice("lattice", {"square", "hexagonal"}, "square") == "square" ? Lattice::square : Lattice::hexagonal;
   std::tie(region.vx, region.vy) = f.expression_pair("velocity", {"x", "y"}, "0");
+  region.jitter = f.number("jitter", 0.0);
+  if (!(region.jitter >= 0.0 && region.jitter < 0.5)) f.fail("jitter", "must lie in [0, 0.5) (in units of dp)");
   // pressure: hydrostatic (below a free surface at `surface`, default the region's top), zero, or
   // any expression of x and y.
   const std::string pressure = f.word("pressure", "hydrostatic");
@@ -434,7 +437,19 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   o.time_step.cfl = top.number("cfl", 0.2);
   require(o.time_step.cfl > 0.0 && o.time_step.cfl <= 1.0, top, "cfl", "must lie in (0, 1]");
   o.time_step.fixed_dt = top.number("dt", 0.0);
-  if (!o.time_step.adaptive) require(o.time_step.fixed_dt > 0.0, top, "dt", "a fixed time step needs dt > 0");
+  if (!o.time_step.adaptive) {
+    require(o.time_step.fixed_dt > 0.0, top, "dt", "a fixed time step needs dt > 0");
+    // Beyond h / c0 (an acoustic Courant number of 1) no explicit SPH step is stable.
+    const double limit = scene.h_over_dp * scene.dp / o.eos.c0;
+    if (o.time_step.fixed_dt > limit) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "%.3g s is %.3g times the acoustic limit h/c0 = %.3g s, beyond which no explicit step is stable "
+                    "(time_step: adaptive keeps dt at cfl h/c0, cfl %.2g)",
+                    o.time_step.fixed_dt, o.time_step.fixed_dt / limit, limit, o.time_step.cfl);
+      top.fail("dt", text);
+    }
+  }
   o.sort_interval = top.integer("sort_interval", 20);
   require(o.sort_interval >= 0, top, "sort_interval", "must be >= 0 (0: never re-sort)");
 
