@@ -10,7 +10,6 @@
 //   sph study STUDY.yaml                (docs/studies/: a study described in a file)
 
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/yaml.h>
 #include <omp.h>
 
 #include <atomic>
@@ -163,8 +162,7 @@ int main(int argc, char** argv) {
     }
     if (*study_cmd) {
       sph::Study study;
-      const bool is_file = std::filesystem::is_regular_file(study_source);
-      if (is_file && YAML::LoadFile(study_source)["scene"]) {
+      if (sph::is_study_file(study_source)) {
         study = sph::read_study_file(study_source);
       } else {
         study.scene = study_source;

@@ -57,14 +57,15 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   }
   if (!std::isfinite(s_min)) return map;
 
-  // Cells of half the finest spacing, coarser if the grid would pass 4e7 cells (a tiny daughter
-  // in a huge domain); a periodic axis spans its length [origin, origin + length) exactly.
+  // Cells of half the finest spacing, coarser if the grid would pass 1.6e7 cells (a tiny daughter
+  // in a huge domain, a splash far above the tank: voids smaller than a cell then go unseen); a
+  // periodic axis spans its length [origin, origin + length) exactly.
   const double margin = gap * s_max + 2.0 * s_min;
   const bool wrap_x = periodicity.lx > 0.0, wrap_y = periodicity.ly > 0.0;
   const double x0 = wrap_x ? x_origin : xa - margin, y0 = wrap_y ? y_origin : ya - margin;
   const double width = wrap_x ? periodicity.lx : xb - xa + 2.0 * margin;
   const double height = wrap_y ? periodicity.ly : yb - ya + 2.0 * margin;
-  const double c = std::max(0.5 * s_min, std::sqrt(width * height / 4e7));
+  const double c = std::max(0.5 * s_min, std::sqrt(width * height / 1.6e7));
   const long nx = std::max(1L, std::lround(std::ceil(width / c))), ny = std::max(1L, std::lround(std::ceil(height / c)));
   const Grid g{x0, y0, wrap_x ? width / static_cast<double>(nx) : c, wrap_y ? height / static_cast<double>(ny) : c,
                nx, ny, wrap_x, wrap_y};
@@ -127,25 +128,26 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
 
   // Depth below the outside: a chamfer distance (straight and diagonal steps, within 8 % of the
   // Euclidean; two sweeps, repeated so that a wrapped axis carries distances across its seam).
-  std::vector<double> depth(cell.size(), std::numeric_limits<double>::infinity());
+  std::vector<float> depth(cell.size(), std::numeric_limits<float>::infinity());  // float: 4 bytes a cell
   for (std::size_t k = 0; k < cell.size(); ++k)
-    if (cell[k] == outside) depth[k] = 0.0;
-  const double diagonal = std::hypot(g.cx, g.cy);
-  auto relax = [&](long i, long j, long di, long dj, double w) {
+    if (cell[k] == outside) depth[k] = 0.0f;
+  const float straight_x = static_cast<float>(g.cx), straight_y = static_cast<float>(g.cy);
+  const float diagonal = static_cast<float>(std::hypot(g.cx, g.cy));
+  auto relax = [&](long i, long j, long di, long dj, float w) {
     long a = i + di, b = j + dj;
     if (!g.resolve(a, b)) return;
-    double& d = depth[g.index(i, j)];
+    float& d = depth[g.index(i, j)];
     d = std::min(d, depth[g.index(a, b)] + w);
   };
   for (int repeat = 0; repeat < (g.wrap_x || g.wrap_y ? 2 : 1); ++repeat) {
     for (long j = 0; j < g.ny; ++j)
       for (long i = 0; i < g.nx; ++i) {
-        relax(i, j, -1, 0, g.cx), relax(i, j, 0, -1, g.cy);
+        relax(i, j, -1, 0, straight_x), relax(i, j, 0, -1, straight_y);
         relax(i, j, -1, -1, diagonal), relax(i, j, 1, -1, diagonal);
       }
     for (long j = g.ny - 1; j >= 0; --j)
       for (long i = g.nx - 1; i >= 0; --i) {
-        relax(i, j, 1, 0, g.cx), relax(i, j, 0, 1, g.cy);
+        relax(i, j, 1, 0, straight_x), relax(i, j, 0, 1, straight_y);
         relax(i, j, 1, 1, diagonal), relax(i, j, -1, 1, diagonal);
       }
   }
@@ -167,7 +169,7 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
       map.largest_void_particle = i;
     }
     long a = static_cast<long>(std::floor((s.x[i] - g.x0) / g.cx)), b = static_cast<long>(std::floor((s.y[i] - g.y0) / g.cy));
-    map.depth[i] = g.resolve(a, b) ? depth[g.index(a, b)] : 0.0;
+    map.depth[i] = g.resolve(a, b) ? static_cast<double>(depth[g.index(a, b)]) : 0.0;
   }
   map.largest_void_area = static_cast<double>(largest) * g.cx * g.cy;
   return map;

@@ -33,6 +33,12 @@ std::string error_norms(const Json::Value& validation) {
   return out.empty() ? "-" : out;
 }
 
+// Why a run is unstable: what stopped it, else the first limit it broke (it went on, flagged).
+std::string why_unstable(const Json::Value& s) {
+  if (!s["diagnosis"].asString().empty()) return s["diagnosis"].asString();
+  return s["instability"]["text"].asString();
+}
+
 }  // namespace
 
 Json::Value read_summary(const std::filesystem::path& run) {
@@ -50,9 +56,9 @@ Json::Value read_summary(const std::filesystem::path& run) {
 std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
   std::ostringstream table;
   table << "| run | kernel | integrator | fluid | stable | max density error | min pair distance / dp "
-           "| wall penetrations | energy change | front RMS / L | front RMS after delay / L (delay) | height RMS "
-           "| error norms (final / largest) | wall s | particle-steps/s |\n";
-  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "| clumped | voids | wall penetrations | energy change | front RMS / L | front RMS after delay / L (delay) "
+           "| height RMS | error norms (final / largest) | wall s | particle-steps/s |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& run : runs) {
     const Json::Value s = read_summary(run);
     const Json::Value& st = s["stability"];
@@ -60,8 +66,9 @@ std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
     const std::string name = (run.has_filename() ? run : run.parent_path()).filename().string();  // "runs/a/" too
     table << "| " << name << " | " << s["kernel"].asString() << " | " << s["integrator"].asString()
           << " | " << s["fluid_particles"].asUInt64() << " | "
-          << (s["stable"].asBool() ? "yes" : "no: " + s["diagnosis"].asString()) << " | "
+          << (s["stable"].asBool() ? "yes" : "no: " + why_unstable(s)) << " | "
           << number(st["max_density_error"], "%.4f") << " | " << number(st["min_pair_distance_over_dp"], "%.3f") << " | "
+          << number(st["max_clumped_fraction"], "%.3f") << " | " << number(st["max_void_fraction"], "%.3f") << " | "
           << st["max_wall_penetrations"].asUInt64() << " | " << number(st["energy_change_over_initial_potential"], "%+.3f")
           << " | " << number(v["front_vs_T"]["rms"], "%.3f") << " | " << number(v["front_vs_T_best_delay"]["rms"], "%.3f")
           << " (" << number(v["front_vs_T_best_delay"]["delay"], "%.3f") << ") | "

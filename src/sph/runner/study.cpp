@@ -280,14 +280,26 @@ StudyAxis parse_sweep(const std::string& text) {
   return axis;
 }
 
+namespace {
+YAML::Node load_yaml_file(const std::filesystem::path& file) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file.string() + ": line " + std::to_string(e.mark.line + 1) + ", column " +
+                     std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+}  // namespace
+
+bool is_study_file(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) return false;
+  const YAML::Node root = load_yaml_file(file);
+  return root.IsMap() && root["scene"];
+}
+
 Study read_study_file(const std::filesystem::path& file) {
   const std::string where = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(where);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(where + ": " + e.what());
-  }
+  const YAML::Node root = load_yaml_file(file);
   if (!root.IsMap()) throw SceneError(where + ": expected a mapping (scene, sweep, ...)");
   Study study;
   for (const auto& kv : root) {

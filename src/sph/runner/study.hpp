@@ -41,6 +41,10 @@ struct Study {
 // "key=v1,v2,..." (commas inside brackets or braces do not split).
 StudyAxis parse_sweep(const std::string& text);
 
+// Whether `file` is a study file (a mapping with a `scene` key) rather than a scene; SceneError
+// naming the file and the line if it is not valid YAML.
+bool is_study_file(const std::filesystem::path& file);
+
 // A study file (docs/studies/*.yaml): scene, out, set, sweep (a mapping of axes, in order),
 // curve_over, errors. Throws SceneError naming the file and the key.
 Study read_study_file(const std::filesystem::path& file);

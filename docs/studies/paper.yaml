@@ -1,0 +1,28 @@
+description: >
+  The paper's comparison on the dam break (issue 9): kernels x integrators x stability methods
+  (and the promising combinations) at 800, 3200 and 12800 fluid particles (resolution 20, 40, 80)
+  to t = 0.6 s (the front table of Martin & Moyce, the run-up on the far wall and the start of
+  the plunge). Resolution is the outer axis, so an interrupted study has every configuration at
+  the coarser resolutions first; the same command continues it. About 5 hours on 2 cores in all
+  (resolution 20: 10 minutes, 40: 1 hour). Reproduce: sph study docs/studies/paper.yaml
+scene: dam_break
+out: out/studies/paper
+set: [end_time=0.6, vtk=off, "pictures=[0.3, 0.6]"]
+curve_over: resolution
+sweep:
+  resolution: [20, 40, 80]
+  kernel: [gaussian, cubic, liq, wendland]
+  integrator: [verlet, leapfrog]
+  method:
+    none: []
+    artificial_pressure: [artificial_pressure=on]
+    lj_boundary: [repulsion.beta=1]
+    lj_all_pairs: [repulsion.beta=1, repulsion.pairs=all]
+    h_density: [smoothing_length=density]
+    h_mass: [smoothing_length=mass]
+    h_rate: [smoothing_length=rate]
+    akde: [smoothing_length=akde]
+    delta_sph: [density_diffusion=on]
+    shifting: [shifting=on]
+    delta_sph_shifting: [density_diffusion=on, shifting=on]
+    akde_delta_sph: [smoothing_length=akde, density_diffusion=on]
