@@ -46,7 +46,7 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
   const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested});
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
-               result.stable ? (result.interrupted ? "interrupted" : "done") : "UNSTABLE",
+               result.interrupted ? "interrupted" : !result.diagnosis.empty() ? "UNSTABLE" : result.stable ? "done" : "done, flagged",
                static_cast<unsigned long long>(s["fluid_particles"].asUInt64()),
                static_cast<unsigned long long>(s["wall_particles"].asUInt64()),
                static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
@@ -70,8 +70,9 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
                      v[name]["max_over_time"].asDouble());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
+  // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
   if (result.interrupted) return 130;
-  return result.stable ? 0 : 3;
+  return result.diagnosis.empty() ? 0 : 3;
 }
 
 }  // namespace

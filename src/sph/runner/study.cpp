@@ -217,12 +217,19 @@ bool write_plot(const Study& study, const std::vector<RunRecord>& records) {
   io::write_file_atomic(study.out / "error_vs_runtime.dat", data);
   const bool any_unstable = unstable.find('\n') + 1 < unstable.size();
   if (any_unstable) io::write_file_atomic(study.out / "error_vs_runtime_unstable.dat", unstable);
+  // Panels of 700 pixels side by side; one key, right of the last, in columns of 45 entries.
+  const std::size_t panels = errors.size(), key_columns = (plotted.size() + (any_unstable ? 1 : 0) + 44) / 45;
+  const double panel = 700.0, key = 260.0 * static_cast<double>(key_columns);
+  const double width = panel * static_cast<double>(panels) + key;
   std::string gp = "# Drawn by sph study; rerun with: gnuplot error_vs_runtime.gp (in this folder)\n"
-                   "set terminal pngcairo size " + std::to_string(700 * errors.size() + 300) + ",650 font ',10' noenhanced\n"
+                   "set terminal pngcairo size " + std::to_string(static_cast<int>(width)) + ",650 font ',10' noenhanced\n"
                    "set output 'error_vs_runtime.png'\nset datafile separator ','\nset logscale xy\nset grid\n"
-                   "set key outside right top font ',8'\nset xlabel 'wall seconds'\n"
-                   "set multiplot layout 1," + std::to_string(errors.size()) + "\n";
-  for (std::size_t e = 0; e < errors.size(); ++e) {
+                   "set xlabel 'wall seconds'\nset multiplot\n";
+  for (std::size_t e = 0; e < panels; ++e) {
+    const bool last = e + 1 == panels;
+    gp += "set origin " + io::format_double(panel * static_cast<double>(e) / width) + ", 0\nset size " +
+          io::format_double((panel + (last ? key : 0.0)) / width) + ", 1\n";
+    gp += last ? "set key outside right top maxrows 45 font ',8'\n" : "unset key\n";
     gp += "set title 'validation." + errors[e] + " against wall time" +
           (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over) + "'\n";
     gp += "set ylabel '" + errors[e] + "'\nplot ";
