@@ -33,11 +33,13 @@ add_library(sph2d
   sph/runner/report.cpp
   sph/runner/split_error_map.cpp
   sph/runner/study.cpp
+  sph/runner/diagnostics_plot.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp
   sph/io/vtk_series_writer.cpp
   sph/io/particle_image.cpp
+  sph/io/gnuplot.cpp
 )
 target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d

@@ -154,6 +154,7 @@ TEST(StabilityCriteria, RunStopsOnABrokenLimitAndKeepsItsOutput) {
   EXPECT_TRUE(result.summary["instability"].isMember("particle_id"));
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "diagnostics.csv"));
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "summary.json"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "diagnostics.gp"));  // the plot of a stopped run too
   std::filesystem::remove_all(dir);
 }
 

@@ -2,6 +2,7 @@
 // (STYLE: "a smoke run of every app and built-in scene").
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -51,6 +52,12 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
   for (const char* column : {"t", "steps", "dt", "fluid_particles", "front_x", "column_height", "mass", "kinetic_energy",
                              "potential_energy", "max_density_error", "min_pair_distance_over_dp", "wall_penetrations"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
+  // The conservation and stability plot, drawn when gnuplot is installed (scripts/install-deps.sh).
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "diagnostics.gp"));
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "diagnostics.png"));
+    EXPECT_EQ(result.summary["diagnostics_plot"].asString(), "diagnostics.png");
+  }
   const std::string table = comparison_table({dir, dir});
   EXPECT_NE(table.find("| sph2d_smoke_output | gaussian | verlet | 200 | yes |"), std::string::npos) << table;
   compose_pictures({dir, dir}, "pressure_t0.020.png", dir / "both.png");

@@ -17,6 +17,7 @@
 #include "sph/io/json_output.hpp"
 #include "sph/io/particle_image.hpp"
 #include "sph/io/vtk_series_writer.hpp"
+#include "sph/runner/diagnostics_plot.hpp"
 #include "sph/runner/probes.hpp"
 
 namespace sph {
@@ -365,7 +366,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     s["validation"] = probe->summarise(times, values, options.write_files ? &options.out_dir : nullptr);
   }
   s["pictures"] = picture_list;
-  if (options.write_files) io::write_json(options.out_dir / "summary.json", s);
+  if (options.write_files) {
+    s["diagnostics_plot"] = write_diagnostics_plot(options.out_dir, criteria) ? "diagnostics.png" : "";
+    io::write_json(options.out_dir / "summary.json", s);
+  }
   return result;
 }
 

@@ -3,6 +3,7 @@
 //   particles.pvd + particles_NNNNNN.vtp   (ParaView)
 //   diagnostics.csv                        (one row per output time)
 //   <field>_t<time>.png, pictures.png      (particles coloured by a field, no ParaView needed)
+//   diagnostics.png (+ .gp)                (conservation and stability measures against time)
 //   summary.json                           (counts, timing, stability, validation numbers)
 // A run that goes non-finite, loses fluid through a wall or is interrupted stops with a diagnosis
 // (terminal and summary.json) and keeps everything written so far.

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "sph/io/file_output.hpp"
+#include "sph/io/gnuplot.hpp"
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/scene/builtin_scenes.hpp"
@@ -242,10 +242,7 @@ bool write_plot(const Study& study, const std::vector<RunRecord>& records) {
   }
   gp += "unset multiplot\n";
   io::write_file_atomic(study.out / "error_vs_runtime.gp", gp);
-  std::string dir = study.out.string(), quoted;
-  for (const char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string command = "command -v gnuplot >/dev/null 2>&1 && cd '" + quoted + "' && gnuplot error_vs_runtime.gp";
-  return std::system(command.c_str()) == 0;
+  return io::run_gnuplot(study.out, "error_vs_runtime.gp");
 }
 
 StudyAxis read_axis(const YAML::Node& value, const std::string& name, const std::string& where) {
