@@ -171,7 +171,6 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
     long a = static_cast<long>(std::floor((s.x[i] - g.x0) / g.cx)), b = static_cast<long>(std::floor((s.y[i] - g.y0) / g.cy));
     map.depth[i] = g.resolve(a, b) ? static_cast<double>(depth[g.index(a, b)]) : 0.0;
   }
-  map.largest_void_area = static_cast<double>(largest) * g.cx * g.cy;
   return map;
 }
 

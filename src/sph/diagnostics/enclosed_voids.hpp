@@ -28,7 +28,6 @@ struct VoidMap {
   std::size_t void_regions = 0;                               // enclosed voids (connected)
   // A fluid particle at the largest enclosed void (by area), when there is one.
   std::size_t largest_void_particle = 0;
-  double largest_void_area = 0.0;  // of its unclaimed cells [m^2]
 };
 
 // `periodicity`: the periodic lengths (0: not periodic), from (x_origin, y_origin) on a wrapped axis.
