@@ -29,8 +29,8 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
   const double support = kernel_support(o.kernel);
 
   double min_ratio = std::numeric_limits<double>::infinity();
-  std::size_t clumped = 0, interior = 0, at_void = 0, full_support = 0;
-  double sum_density_error = 0.0, kernel_sum = 0.0, noise2 = 0.0;
+  std::size_t clumped = 0, interior = 0, at_void = 0;
+  double sum_density_error = 0.0, noise2 = 0.0;
   double worst_kernel_sum = -1.0, worst_noise = -1.0, max_speed2 = -1.0;
   std::vector<std::pair<std::size_t, double>> kernel_sums;  // (particle, sum) of the full-support fluid
   std::visit(
@@ -78,11 +78,7 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
           if (std::abs(deviation) > worst_noise) worst_noise = std::abs(deviation), d.density_outlier = particle_at(s, i);
           // Full support: the outside begins about gap/2 spacings past the last particles, whose
           // volumes reach half a spacing; the chamfer depth overestimates by up to 8 %.
-          if (voids.depth[i] >= 1.1 * support * s.h[i] + (0.5 * o.void_gap + 0.5) * s_i) {
-            ++full_support;
-            kernel_sum += w_sum;
-            kernel_sums.emplace_back(i, w_sum);
-          }
+          if (voids.depth[i] >= 1.1 * support * s.h[i] + (0.5 * o.void_gap + 0.5) * s_i) kernel_sums.emplace_back(i, w_sum);
         }
       },
       o.kernel);
@@ -97,14 +93,17 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
   d.voids = voids.void_regions;
   if (voids.void_regions > 0) d.at_void = particle_at(s, voids.largest_void_particle);
   d.density_noise = std::sqrt(noise2 / fluid);
-  if (full_support > 0) {
-    const double mean = kernel_sum / static_cast<double>(full_support);
+  if (!kernel_sums.empty()) {
+    const double count = static_cast<double>(kernel_sums.size());
+    double mean = 0.0;
+    for (const auto& [i, w_sum] : kernel_sums) mean += w_sum;
+    mean /= count;
     double variance = 0.0;  // two passes: the sums are all near 1
     for (const auto& [i, w_sum] : kernel_sums) {
       variance += (w_sum - mean) * (w_sum - mean);
       if (std::abs(w_sum - mean) > worst_kernel_sum) worst_kernel_sum = std::abs(w_sum - mean), d.kernel_sum_outlier = particle_at(s, i);
     }
-    d.kernel_sum_spread = std::sqrt(variance / static_cast<double>(full_support));
+    d.kernel_sum_spread = std::sqrt(variance / count);
   }
   return d;
 }
