@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Runs a built-in scene once with each stability method switched on (and once without), one run
 # after another with all threads, into out/methods/<scene>/<method>, and prints sph compare's table.
-#   scripts/compare_methods.sh [scene] [key=value ...]      (scene: dam_break by default)
+#   scripts/compare_methods.sh [scene] [key=value ...]      (scene: dam_break_paper, nothing else on, by default)
 #   BUILD=build-debug scripts/compare_methods.sh hydrostatic end_time=1
 # Finished runs are kept: a second call runs only what is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scene=${1:-dam_break}
+scene=${1:-dam_break_paper}
 shift || true
 sph="${BUILD:-build}/apps/sph/sph"
 out=out/methods/$scene

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The dam break to t = 0.3 s (the whole Martin & Moyce front table), one run after another into
+# The paper's dam break (dam_break_paper) to t = 0.3 s (the whole Martin & Moyce front table), one run after another into
 # out/refinement/<name>: unrefined (3200 fluid); refined in a zone over the lower part of the
 # column and the floor ahead (y < L/2); unrefined with about as many particles as that run ends
 # with (12800); refined in the column's place (x < L), without and with merging, so that the
@@ -17,7 +17,7 @@ run() {
   shift
   if [ -f "$out/$name/summary.json" ]; then echo "$name: done before, kept"; return; fi
   echo "== $name"
-  "$sph" run dam_break --quiet --out "$out/$name" --set vtk=off --set end_time=0.3 "$@" || true
+  "$sph" run dam_break_paper --quiet --out "$out/$name" --set vtk=off --set end_time=0.3 "$@" || true
 }
 extra=()
 for s in "$@"; do extra+=(--set "$s"); done

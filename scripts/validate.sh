@@ -18,12 +18,12 @@ mkdir -p "$out"
 
 # The longest first, so that the other slot works through the rest meanwhile.
 runs=(
-  "dam_break_51200 dam_break --set resolution=160 --set end_time=0.3 --set output_interval=0.005"
-  "fig3_cubic_leapfrog dam_break --set kernel=cubic --set integrator=leapfrog"
-  "fig3_gaussian_leapfrog dam_break --set kernel=gaussian --set integrator=leapfrog"
-  "fig3_gaussian_verlet dam_break --set kernel=gaussian --set integrator=verlet"
-  "dam_break_3200 dam_break --set end_time=0.3 --set output_interval=0.005"
-  "dam_break_12800 dam_break --set resolution=80 --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_51200 dam_break_paper --set resolution=160 --set end_time=0.3 --set output_interval=0.005"
+  "fig3_cubic_leapfrog dam_break_paper --set kernel=cubic --set integrator=leapfrog"
+  "fig3_gaussian_leapfrog dam_break_paper --set kernel=gaussian --set integrator=leapfrog"
+  "fig3_gaussian_verlet dam_break_paper --set kernel=gaussian --set integrator=verlet"
+  "dam_break_3200 dam_break_paper --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_12800 dam_break_paper --set resolution=80 --set end_time=0.3 --set output_interval=0.005"
   "taylor_green_50 taylor_green --set resolution=50"
   "taylor_green_100 taylor_green --set resolution=100"
   "hydrostatic_20 hydrostatic --set resolution=20"

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
 
   std::string study_source;
   std::vector<std::string> study_sweeps, study_errors;
-  std::string study_curve_over = "resolution";
+  std::string study_curve_over;
   CLI::App* study_cmd = app.add_subcommand(
       "study", "run the product of sweeps over scene keys and tabulate and plot error against run time");
   study_cmd->add_option("scene", study_source, "a scene (file or built-in name) or a study file (docs/studies/)")->required();
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run(scene, out, threads, sets, quiet);
     if (*scenes_cmd) {
       for (const sph::BuiltinScene& s : sph::builtin_scenes())
-        std::printf("%-14s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
+        std::printf("%-16s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
       return 0;
     }
     if (*compare_cmd) {
@@ -168,8 +168,8 @@ int main(int argc, char** argv) {
       } else {
         study.scene = study_source;
         study.out = std::filesystem::path("out/studies") / std::filesystem::path(study_source).stem();
-        study.curve_over = study_curve_over;
       }
+      if (study_cmd->count("--curve-over") > 0) study.curve_over = study_curve_over;  // over a study file's too
       for (const std::string& sweep : study_sweeps) study.axes.push_back(sph::parse_sweep(sweep));
       study.sets.insert(study.sets.end(), sets.begin(), sets.end());
       if (!study_errors.empty()) study.errors = study_errors;

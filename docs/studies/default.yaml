@@ -3,7 +3,7 @@ description: >
   added) against the configurations the comparison at 800 particles found stable and accurate,
   over the built-in dam break's whole second (the run-up on the far wall, the plunge and its
   splash), at 3200 fluid particles. Reproduce: sph study docs/studies/default.yaml
-scene: dam_break
+scene: dam_break_paper
 out: out/studies/default
 set: [vtk=off]
 curve_over: resolution

@@ -1,14 +1,18 @@
 description: >
   Stiff and extreme cases on the dam break (issue 9): each must run stably or stop with a named
   diagnosis, never write NaN silently or crash. At resolution 20 (800 fluid particles) to
-  t = 0.5 s, the default configuration otherwise (Gaussian, Verlet, water viscosity). Runs go on
-  past a broken stability limit (flagged, the first one named), so that every case shows whether
-  it ends in NaN or a crash. Reproduce: sph study docs/studies/extreme.yaml
-scene: dam_break
+  t = 0.5 s, on the paper's configuration (Gaussian, Verlet, water viscosity, nothing added) and
+  on the built-in default's (Wendland, delta-SPH, shifting). Runs go on past a broken stability limit
+  (flagged, the first one named), so that every case shows whether it ends in NaN or a crash.
+  About 8 minutes on 2 cores. Reproduce: sph study docs/studies/extreme.yaml
+scene: dam_break_paper
 out: out/studies/extreme
 set: [resolution=20, end_time=0.5, vtk=off]
 curve_over: ""
 sweep:
+  configuration:
+    paper: []
+    wendland_delta_sph_shifting: [kernel=wendland, density_diffusion=on, shifting=on]
   case:
     default: []
     stiff_c0_100: ["c0=100*sqrt(g*column_height)"]

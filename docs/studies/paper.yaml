@@ -1,16 +1,17 @@
 description: >
   The paper's comparison on the dam break (issue 9): kernels x integrators x stability methods
-  (and the promising combinations) at 800, 3200 and 12800 fluid particles (resolution 20, 40, 80)
-  to t = 0.6 s (the front table of Martin & Moyce, the run-up on the far wall and the start of
-  the plunge). Resolution is the outer axis, so an interrupted study has every configuration at
-  the coarser resolutions first; the same command continues it. About 5 hours on 2 cores in all
-  (resolution 20: 10 minutes, 40: 1 hour). Reproduce: sph study docs/studies/paper.yaml
-scene: dam_break
+  (and the promising combinations) at 800 and 3200 fluid particles (resolution 20 and 40), to
+  t = 0.6 s (the front table of Martin & Moyce, the run-up on the far wall and the start of the
+  plunge), on the paper's configuration otherwise. Resolution is the outer axis, so an
+  interrupted study has every configuration at the coarser resolution first; the same command
+  continues it. About 3 hours on 2 cores (resolution 20: 20 minutes). The candidates are
+  compared at 12800 by docs/studies/default_12800.yaml. Reproduce: sph study docs/studies/paper.yaml
+scene: dam_break_paper
 out: out/studies/paper
 set: [end_time=0.6, vtk=off, "pictures=[0.3, 0.6]"]
 curve_over: resolution
 sweep:
-  resolution: [20, 40, 80]
+  resolution: [20, 40]
   kernel: [gaussian, cubic, liq, wendland]
   integrator: [verlet, leapfrog]
   method:

@@ -59,7 +59,7 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
     EXPECT_EQ(result.summary["diagnostics_plot"].asString(), "diagnostics.png");
   }
   const std::string table = comparison_table({dir, dir});
-  EXPECT_NE(table.find("| sph2d_smoke_output | gaussian | verlet | 200 | yes |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| sph2d_smoke_output | wendland | verlet | 200 | yes |"), std::string::npos) << table;
   compose_pictures({dir, dir}, "pressure_t0.020.png", dir / "both.png");
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "both.png"));
   std::filesystem::remove_all(dir);

@@ -53,10 +53,13 @@ TEST(Study, SweepsTabulatesSkipsFinishedRunsAndGoesOnPastAFailure) {
   EXPECT_EQ(std::filesystem::last_write_time(dir / "kernel-cubic_resolution-6" / "summary.json"), written);
   EXPECT_EQ(lines_of(dir / "study.csv").size(), 7u);
 
-  // Other overrides for the same folder: run again.
+  // Other overrides for the same folder, or another scene: run again.
   study.sets.push_back("c0=25");
   study.axes = {parse_sweep("kernel=cubic"), parse_sweep("resolution=6")};
   EXPECT_EQ(run_study(study, nullptr, false).ran, 1u);
+  study.scene = "dam_break_paper";
+  EXPECT_EQ(run_study(study, nullptr, false).ran, 1u);
+  EXPECT_EQ(run_study(study, nullptr, false).skipped, 1u);
   std::filesystem::remove_all(dir);
 }
 

@@ -73,6 +73,22 @@ TEST(Scene, BuiltinDamBreakParsesWithThePaperNumbers) {
   EXPECT_NEAR(p_max, 1000.0 * 9.81 * (0.292 - 0.5 * scene.dp), 1e-9);
 }
 
+// The default dam break carries the stability study's methods; dam_break_paper is the same tank
+// and column with the paper's configuration and nothing added.
+TEST(Scene, BuiltinDamBreakPaperDiffersOnlyInItsMethods) {
+  const Scene chosen = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break");
+  const Scene paper = parse_scene(std::string(find_builtin_scene("dam_break_paper")->yaml), "dam_break_paper");
+  EXPECT_EQ(kernel_name(chosen.solver.kernel), "wendland");
+  EXPECT_TRUE(chosen.solver.density_diffusion && chosen.solver.shifting);
+  EXPECT_EQ(kernel_name(paper.solver.kernel), "gaussian");
+  EXPECT_EQ(paper.solver.integrator, IntegratorKind::verlet);
+  EXPECT_FALSE(paper.solver.density_diffusion || paper.solver.shifting || paper.solver.artificial_pressure ||
+               paper.solver.repulsion);
+  const BuiltScene a = build_scene(chosen), b = build_scene(paper);
+  EXPECT_TRUE(a.particles.x == b.particles.x && a.particles.y == b.particles.y && a.particles.kind == b.particles.kind);
+  EXPECT_EQ(chosen.end_time, paper.end_time);
+}
+
 TEST(Scene, OverridesSetKeysParametersAndPaths) {
   const auto builtin = find_builtin_scene("dam_break");
   const Scene scene = parse_scene(std::string(builtin->yaml), "dam_break",

@@ -12,8 +12,9 @@
 namespace sph {
 namespace {
 
+// The paper's dam break: no method switched on, so each one tested here is the only one.
 ParticleStore run_dam_break(const std::vector<std::string>& sets, int steps) {
-  Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break", sets);
+  Scene scene = parse_scene(std::string(find_builtin_scene("dam_break_paper")->yaml), "dam_break_paper", sets);
   BuiltScene built = build_scene(scene);
   Solver solver(built.particles, built.solver);
   for (int k = 0; k < steps; ++k) solver.step();

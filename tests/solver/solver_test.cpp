@@ -202,7 +202,8 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
 // their neighbours, (18) would start with density errors of 0.49 and the column would explode; the
 // solver refuses it and says why.
 TEST(Solver, SummationDensityIsRefusedOnAFreeSurface) {
-  Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break", {"density=summation"});
+  Scene scene = parse_scene(std::string(find_builtin_scene("dam_break_paper")->yaml), "dam_break_paper",
+                            {"density=summation"});
   BuiltScene built = build_scene(scene);
   try {
     Solver solver(built.particles, built.solver);

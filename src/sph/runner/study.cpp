@@ -343,9 +343,10 @@ StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_request
     const std::filesystem::path dir = study.out / p.folder;
     std::vector<std::string> sets = study.sets;
     sets.insert(sets.end(), p.sets.begin(), p.sets.end());
-    std::string overrides;  // kept with the run: a folder made with other overrides is run again
+    std::string overrides;  // kept with the run, with the scene's text: a folder made otherwise is run again
     for (const std::string& set : sets) overrides += set + "\n";
-    if (std::filesystem::is_regular_file(dir / "summary.json") && read_text(dir / "study_overrides.txt") == overrides) {
+    if (std::filesystem::is_regular_file(dir / "summary.json") && read_text(dir / "study_overrides.txt") == overrides &&
+        read_text(dir / "scene.yaml") == text.yaml) {
       try {
         record.summary = read_summary(dir);
       } catch (const std::exception&) {
@@ -365,6 +366,7 @@ StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_request
       const RunResult result = run_scene(scene, {dir, true, false, stop_requested});
       record.summary = result.summary;
       io::write_file_atomic(dir / "study_overrides.txt", overrides);
+      io::write_file_atomic(dir / "scene.yaml", text.yaml);
       if (result.interrupted) {
         outcome.interrupted = true;
         record.summary = Json::Value();

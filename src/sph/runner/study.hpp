@@ -6,8 +6,9 @@
 // axis, unstable runs marked; drawn by gnuplot from error_vs_runtime.gp, kept beside it).
 //
 // A run that fails goes in the table with its reason and the study goes on; a run already finished
-// (its summary.json, not interrupted, made with the same overrides: study_overrides.txt) is not
-// run again, so an interrupted study is continued by the same command.
+// (its summary.json, not interrupted, made from the same scene text, scene.yaml, with the same
+// overrides, study_overrides.txt) is not run again, so an interrupted study is continued by the
+// same command, and a changed scene is run anew.
 
 #include <atomic>
 #include <filesystem>

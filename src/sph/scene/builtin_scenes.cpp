@@ -11,11 +11,10 @@ namespace sph {
 namespace {
 
 // Martin & Moyce (1952) n^2 = 2: a column of width L and height 2L released at t = 0 at one end
-// of a tank of length 4L; the paper's Fig. 3 at 3200 fluid particles (40 x 80).
-constexpr std::string_view dam_break_yaml = R"(# Dam break: a water column of width L and height 2L collapses into a tank of length 4L.
-name: dam_break
-description: Martin & Moyce (1952) dam break (n^2 = 2), the paper's Fig. 3 scene.
-parameters:
+// of a tank of length 4L; the paper's Fig. 3 at 3200 fluid particles (40 x 80). Two built-ins
+// share it: dam_break with the methods the stability study chose (docs/stability.md), and
+// dam_break_paper with the paper's (Gaussian kernel, nothing added), which pairs its particles.
+constexpr std::string_view dam_break_geometry = R"(parameters:
   L: 0.146                 # column width [m] (Martin & Moyce: a = 2.25 in = 0.057 m; the scale drops out)
   column_height: 2*L       # Martin & Moyce's n^2 = 2
   tank_length: 4*L
@@ -24,7 +23,6 @@ parameters:
   g: 9.81
 dp: L/resolution
 h_over_dp: auto            # 1.3 for every kernel (the compact ones reach 2h, the Gaussian 3h)
-kernel: gaussian
 liq_x_s: 0.3
 integrator: verlet
 density: continuity
@@ -50,6 +48,22 @@ walls:
     top: open
 analysis: dam_break
 )";
+
+const std::string dam_break_yaml = std::string(R"(# Dam break: a water column of width L and height 2L collapses into a tank of length 4L.
+name: dam_break
+description: Martin & Moyce (1952) dam break (n^2 = 2), the paper's Fig. 3 scene, with the study's methods.
+# The stability study's choice (docs/stability.md): no pairing, no limit broken, the front closest
+# to Martin & Moyce, and the cheapest of the stable configurations.
+kernel: wendland
+density_diffusion: on      # delta-SPH (Molteni & Colagrossi 2009): smooths the pressure noise
+shifting: on               # particle shifting (Lind et al. 2012): keeps the lattice from pairing
+)") + std::string(dam_break_geometry);
+
+const std::string dam_break_paper_yaml = std::string(R"(# Dam break: a water column of width L and height 2L collapses into a tank of length 4L.
+name: dam_break_paper
+description: Martin & Moyce (1952) dam break (n^2 = 2), the paper's Fig. 3 configuration (Gaussian kernel, nothing added).
+kernel: gaussian
+)") + std::string(dam_break_geometry);
 
 // The paper's second scene: a flat tank drained through a hole in its bottom, with a plate over
 // the hole (the intake of a fuel tank). The paper gives no dimensions; these are a laboratory tank
@@ -201,6 +215,8 @@ analysis: poiseuille
 
 const std::vector<BuiltinScene> scenes = {
     {"dam_break", "water column of width L, height 2L collapsing in a 4L tank (Martin & Moyce 1952)", dam_break_yaml},
+    {"dam_break_paper", "the same with the paper's configuration: Gaussian kernel, Verlet, no stability method",
+     dam_break_paper_yaml},
     {"tank_drain", "tank drained at constant velocity through a bottom hole under a plate (the paper's Fig. 4)",
      tank_drain_yaml},
     {"taylor_green", "Taylor-Green vortex, periodic unit box, Re = 100 (decay against exp(-8 pi^2 t/Re))",
