@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The long validation runs (about an hour on 2 cores), two at a time on one thread each:
+# The long validation runs (about an hour and a half on 2 cores), two at a time on one thread each:
 #   - the paper's Fig. 3 study at 3200 fluid particles: cubic + leapfrog, Gaussian + leapfrog,
 #     Gaussian + Verlet, to t = 1 s;
 #   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to
-#     t = 0.3 s: the whole front table (T <= 3.33) and the height table to tau = 2.5;
+#     t = 0.3 s: the whole front table (T <= 3.33) and the height table to tau = 2.5, in the paper's
+#     configuration (dam_break_paper) and in the default's (dam_break: Wendland, delta-SPH, shifting);
 #   - the analytic benchmarks (Taylor-Green, hydrostatic, Poiseuille) at two resolutions, the
 #     hydrostatic tank also with artificial viscosity 0.01.
 # Then tabulates them (sph compare) into out/validation/*.md and plots the dam breaks.
@@ -19,11 +20,14 @@ mkdir -p "$out"
 # The longest first, so that the other slot works through the rest meanwhile.
 runs=(
   "dam_break_51200 dam_break_paper --set resolution=160 --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_default_51200 dam_break --set resolution=160 --set end_time=0.3 --set output_interval=0.005"
   "fig3_cubic_leapfrog dam_break_paper --set kernel=cubic --set integrator=leapfrog"
   "fig3_gaussian_leapfrog dam_break_paper --set kernel=gaussian --set integrator=leapfrog"
   "fig3_gaussian_verlet dam_break_paper --set kernel=gaussian --set integrator=verlet"
   "dam_break_3200 dam_break_paper --set end_time=0.3 --set output_interval=0.005"
   "dam_break_12800 dam_break_paper --set resolution=80 --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_default_3200 dam_break --set end_time=0.3 --set output_interval=0.005"
+  "dam_break_default_12800 dam_break --set resolution=80 --set end_time=0.3 --set output_interval=0.005"
   "taylor_green_50 taylor_green --set resolution=50"
   "taylor_green_100 taylor_green --set resolution=100"
   "hydrostatic_20 hydrostatic --set resolution=20"
@@ -41,7 +45,8 @@ printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift;
   "$sph" compare $fig3 --picture pressure_t0.400.png --out fig3_t0.4.png > fig3.md
   "$sph" compare $fig3 --picture pressure_t0.800.png --out fig3_t0.8.png > /dev/null
   "$sph" compare dam_break_3200 dam_break_12800 dam_break_51200 > dam_break_resolution.md
+  "$sph" compare dam_break_default_3200 dam_break_default_12800 dam_break_default_51200 > dam_break_default_resolution.md
   "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 hydrostatic_20_av hydrostatic_40_av poiseuille_20 poiseuille_40 > benchmarks.md
 )
 scripts/plot_dam_break.sh "$out/dam_break_3200" "$out/dam_break_12800" "$out/dam_break_51200"
-echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/benchmarks.md"
+echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md"

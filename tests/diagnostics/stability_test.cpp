@@ -55,6 +55,28 @@ TEST(StabilityMeasures, LatticeAtRestIsClean) {
   EXPECT_LT(f.kernel_sum_spread, 1e-12);
 }
 
+// A particle in a tank's wall is a penetration; above an open tank's walls it went over them; above
+// a closed tank's walls it went through the lid.
+TEST(StabilityMeasures, WallPenetrationsAreFluidBehindAWall) {
+  auto penetrations = [](double x, double y, bool closed_top) {
+    ParticleStore s;
+    s.add(block(10));
+    s.x[0] = x;
+    s.y[0] = y;
+    NeighbourList list;
+    BruteForceSearch().build({s.x, s.y, s.h, 2.0}, list);
+    FlowMeasureOptions o;
+    o.tanks = {{Rectangle{0.0, 0.0, 0.1, 0.2}, closed_top}};
+    return measure_flow(s, list, o).wall_penetrations;
+  };
+  EXPECT_EQ(penetrations(0.005, 0.005, false), 0u);   // inside
+  EXPECT_EQ(penetrations(-0.01, 0.1, false), 1u);     // in the left wall
+  EXPECT_EQ(penetrations(0.05, -0.01, false), 1u);    // in the floor
+  EXPECT_EQ(penetrations(-0.01, 0.25, false), 0u);    // over the open top's left wall
+  EXPECT_EQ(penetrations(-0.01, 0.25, true), 1u);     // beyond a closed box
+  EXPECT_EQ(penetrations(0.05, 0.25, true), 1u);      // through its lid
+}
+
 // 20 pairs of particles moved together to 0.1 dp: 40 of 900 particles clumped, exactly.
 TEST(StabilityMeasures, PairsCountAsClumped) {
   std::vector<Particle> p = block(30);

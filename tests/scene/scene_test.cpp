@@ -58,6 +58,28 @@ TEST(Expression, ArithmeticFunctionsParametersAndVariables) {
   EXPECT_THROW(evaluate_expression("(1 + 2", p), ExpressionError);
 }
 
+// A hostile expression is refused with a message, not a stack overflow: 20000 parentheses, 50000
+// signs, or a right-nested sum that needs more values at once than the evaluator holds; nesting
+// as deep as a person writes is accepted.
+TEST(Expression, DeepNestingIsRefusedNotACrash) {
+  const ParameterTable p;
+  auto refused = [&](const std::string& text, const std::string& why) {
+    try {
+      evaluate_expression(text, p);
+      ADD_FAILURE() << "accepted: " << text.substr(0, 40);
+    } catch (const ExpressionError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  refused(std::string(20000, '(') + "1" + std::string(20000, ')'), "nested more than 100 levels deep");
+  refused(std::string(50000, '-') + "1", "nested more than 100 levels deep");
+  std::string sum = "1";
+  for (int k = 0; k < 70; ++k) sum = "1+(" + sum + ")";
+  refused(sum, "more than 64 intermediate values");
+  EXPECT_DOUBLE_EQ(evaluate_expression(std::string(50, '(') + "2" + std::string(50, ')') + "*" + std::string(50, '-') + "3", p),
+                   6.0);
+}
+
 TEST(Scene, BuiltinDamBreakParsesWithThePaperNumbers) {
   const auto builtin = find_builtin_scene("dam_break");
   ASSERT_TRUE(builtin.has_value());

@@ -251,18 +251,26 @@ TEST(Solver, NonFiniteStateStopsWithDiagnosis) {
   }
 }
 
+// Beside the tank a particle went through a wall; above the walls' top it was thrown over them.
 TEST(Solver, FluidLeavingTheDomainStopsWithDiagnosis) {
-  Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
-  BuiltScene built = build_scene(scene);
-  ParticleStore& s = built.particles;
-  Solver solver(s, built.solver);
-  s.x[0] = 5.0;  // a fluid particle far outside the tank
-  try {
-    solver.step();
-    FAIL() << "an escaped particle went unnoticed";
-  } catch (const SimulationError& e) {
-    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
-  }
+  auto diagnosis = [](double x, double y) {
+    Scene scene = parse_scene(hydrostatic_scene(0.05), "hydrostatic");
+    BuiltScene built = build_scene(scene);
+    ParticleStore& s = built.particles;
+    Solver solver(s, built.solver);
+    s.x[0] = x;  // a fluid particle outside the tank
+    s.y[0] = y;
+    try {
+      solver.step();
+    } catch (const SimulationError& e) {
+      EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "an escaped particle went unnoticed";
+    return std::string();
+  };
+  EXPECT_NE(diagnosis(5.0, 0.5).find("escaped through a wall"), std::string::npos);
+  EXPECT_NE(diagnosis(5.0, 100.0).find("thrown over the walls"), std::string::npos);
 }
 
 }  // namespace

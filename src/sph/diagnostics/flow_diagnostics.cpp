@@ -9,8 +9,10 @@ namespace sph {
 
 namespace {
 
-bool inside(const TankInterior& t, double x, double y) {
-  return x >= t.interior.x0 && x <= t.interior.x1 && y >= t.interior.y0 && (!t.closed_top || y <= t.interior.y1);
+// Inside the tank, or above an open tank's walls (a splash over them): not behind a wall.
+bool clear_of_walls(const TankInterior& t, double x, double y) {
+  const Rectangle& r = t.interior;
+  return (x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1) || (!t.closed_top && y > r.y1);
 }
 
 ParticleAt particle_at(const ParticleStore& s, std::size_t i) { return {s.id[i], s.x[i], s.y[i]}; }
@@ -48,7 +50,7 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
             d.max_density_error = density_error, d.worst_density = particle_at(s, i);
           sum_density_error += density_error;
           if (!o.tanks.empty() &&
-              std::none_of(o.tanks.begin(), o.tanks.end(), [&](const TankInterior& t) { return inside(t, s.x[i], s.y[i]); })) {
+              std::none_of(o.tanks.begin(), o.tanks.end(), [&](const TankInterior& t) { return clear_of_walls(t, s.x[i], s.y[i]); })) {
             if (d.wall_penetrations++ == 0) d.penetrating = particle_at(s, i);
           }
           if (!voids.borders_outside[i]) {

@@ -55,8 +55,8 @@ struct FlowDiagnostics {
   ParticleAt worst_density, closest, at_void, kernel_sum_outlier, density_outlier, penetrating, fastest;
 };
 
-// The interiors of the scene's tanks; a fluid particle outside every one of them is behind a wall
-// (tanks with an open top are open upwards).
+// The interiors of the scene's tanks; a fluid particle outside every one of them is behind a wall,
+// unless it is above an open tank's walls (thrown over them, not through).
 struct TankInterior {
   Rectangle interior;
   bool closed_top;

@@ -1,5 +1,6 @@
 #include "sph/scene/expression.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -8,6 +9,11 @@
 namespace sph {
 
 namespace {
+
+// Bounds that keep a hostile expression from overflowing the compiler's recursion or the
+// evaluator's value stack: both are refused when the expression is read, with its column.
+constexpr int max_nesting = 100;
+constexpr std::size_t value_stack_size = 64;
 
 constexpr std::string_view function_names[] = {"sqrt", "exp", "log", "sin", "cos", "tan", "abs", "min", "max"};
 constexpr unsigned function_arity[] = {1, 1, 1, 1, 1, 1, 1, 2, 2};
@@ -26,6 +32,11 @@ double apply(unsigned function, const double* a) {
   }
 }
 
+// An expression as messages quote it: a long one cut to its start.
+std::string quoted(std::string_view text) {
+  return text.size() <= 80 ? std::string(text) : std::string(text.substr(0, 60)) + "...";
+}
+
 // Recursive descent, one function per precedence level, emitting postfix code.
 class Compiler {
  public:
@@ -42,8 +53,7 @@ class Compiler {
  private:
   using Op = Expression::Op;
   [[noreturn]] void fail(const std::string& what) const {
-    throw ExpressionError("in expression '" + std::string(text_) + "' at column " + std::to_string(pos_ + 1) +
-                          ": " + what);
+    throw ExpressionError("in expression '" + quoted(text_) + "' at column " + std::to_string(pos_ + 1) + ": " + what);
   }
   void skip_space() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
@@ -85,7 +95,8 @@ class Compiler {
       }
     }
   }
-  void unary() {
+  void unary() {  // every nesting (parentheses, arguments, signs, powers) passes here
+    if (++nesting_ > max_nesting) fail("nested more than " + std::to_string(max_nesting) + " levels deep");
     if (accept('-')) {
       unary();
       emit(Op::negate);
@@ -94,6 +105,7 @@ class Compiler {
     } else {
       power();
     }
+    --nesting_;
   }
   void power() {
     primary();
@@ -171,13 +183,33 @@ class Compiler {
   const std::vector<std::string>& variables_;
   std::vector<Expression::Op>& out_;
   std::size_t pos_ = 0;
+  int nesting_ = 0;
 };
+
+// The most values the evaluator holds at once while running `program`.
+std::size_t values_held(const std::vector<Expression::Op>& program) {
+  std::size_t held = 0, most = 0;
+  for (const Expression::Op& op : program) {
+    switch (op.kind) {
+      case Expression::Op::constant:
+      case Expression::Op::variable: ++held; break;
+      case Expression::Op::negate: break;
+      case Expression::Op::call: held = held + 1 - op.arguments; break;
+      default: --held; break;  // a binary operator
+    }
+    most = std::max(most, held);
+  }
+  return most;
+}
 
 }  // namespace
 
 Expression::Expression(std::string_view text, const ParameterTable& parameters, std::vector<std::string> variables)
     : text_(text), variable_count_(variables.size()) {
   Compiler(text, parameters, variables, program_).compile();
+  if (values_held(program_) > value_stack_size)
+    throw ExpressionError("in expression '" + quoted(text) + "': more than " + std::to_string(value_stack_size) +
+                          " intermediate values at once (nested too deeply)");
 }
 
 bool Expression::is_constant() const {
@@ -189,10 +221,9 @@ bool Expression::is_constant() const {
 double Expression::operator()(std::span<const double> values) const {
   if (values.size() != variable_count_)
     throw ExpressionError("expression '" + text_ + "' evaluated with the wrong number of variables");
-  double stack[64];
+  double stack[value_stack_size];  // deep enough: the constructor counted the values held
   std::size_t top = 0;
   for (const Op& op : program_) {
-    if (top + 1 >= std::size(stack)) throw ExpressionError("expression '" + text_ + "' is nested too deeply");
     switch (op.kind) {
       case Op::constant: stack[top++] = op.value; break;
       case Op::variable: stack[top++] = values[op.index]; break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -418,8 +419,16 @@ void Solver::check_state() const {
       throw SimulationError(os.str());
     }
     if (s.kind[i] == ParticleKind::fluid && !d.contains(s.x[i], s.y[i])) {
-      os << " left the domain [" << d.x_min << ", " << d.x_max << "] x [" << d.y_min << ", " << d.y_max
-         << "]: fluid escaped through a wall";
+      // Out sideways above every wall particle, it was thrown over the walls (a splash); else it
+      // passed through one.
+      double top_wall = -std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < n; ++j)
+        if (s.kind[j] == ParticleKind::wall) top_wall = std::max(top_wall, s.y[j]);
+      os << " left the domain [" << d.x_min << ", " << d.x_max << "] x [" << d.y_min << ", " << d.y_max << "]: ";
+      if (s.y[i] > top_wall && (s.x[i] < d.x_min || s.x[i] > d.x_max))
+        os << "fluid thrown over the walls (above the highest wall particle, y = " << top_wall << ")";
+      else
+        os << "fluid escaped through a wall";
       throw SimulationError(os.str());
     }
   }
