@@ -425,7 +425,9 @@ void Solver::check_state() const {
       for (std::size_t j = 0; j < n; ++j)
         if (s.kind[j] == ParticleKind::wall) top_wall = std::max(top_wall, s.y[j]);
       os << " left the domain [" << d.x_min << ", " << d.x_max << "] x [" << d.y_min << ", " << d.y_max << "]: ";
-      if (s.y[i] > top_wall && (s.x[i] < d.x_min || s.x[i] > d.x_max))
+      if (!std::isfinite(top_wall))
+        os << "fluid left a domain no wall closes";
+      else if (s.y[i] > top_wall && (s.x[i] < d.x_min || s.x[i] > d.x_max))
         os << "fluid thrown over the walls (above the highest wall particle, y = " << top_wall << ")";
       else
         os << "fluid escaped through a wall";
