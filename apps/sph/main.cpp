@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -86,10 +87,22 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::vector<std::string> sets;
   bool quiet = false;
+  // More threads than cores only slow a run: every parallel region's barrier waits for a thread
+  // that has lost its core.
+  const CLI::Validator thread_count(
+      [](std::string& value) -> std::string {
+        const int cores = omp_get_num_procs();
+        int n = 0;
+        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), n);
+        if (error != std::errc() || end != value.data() + value.size() || n < 1 || n > cores)
+          return "expected a whole number from 1 to this machine's " + std::to_string(cores) + " cores, got '" + value + "'";
+        return "";
+      },
+      "1 to the number of cores");
   CLI::App* run_cmd = app.add_subcommand("run", "run a scene (a YAML file or a built-in name)");
   run_cmd->add_option("scene", scene, "scene file or built-in scene name (see: sph scenes)")->required();
   run_cmd->add_option("--out", out, "output directory (default: out/<scene name>)");
-  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(thread_count);
   run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
   run_cmd->add_flag("--quiet", quiet, "no progress line");
 
@@ -125,7 +138,7 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--sweep", study_sweeps, "key=v1,v2,...: one axis of the study (repeatable)");
   study_cmd->add_option("--set", sets, "override a scene key in every run");
   study_cmd->add_option("--out", out, "the study's folder (default: out/studies/<scene>)");
-  study_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  study_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(thread_count);
   study_cmd->add_option("--curve-over", study_curve_over, "the axis each curve of the plot runs over (default: resolution)");
   study_cmd->add_option("--error", study_errors, "a validation number to plot (dotted path; repeatable)");
 

@@ -297,6 +297,7 @@ TEST(SceneErrors, ImpossibleValues) {
   expect_refused(replace(minimal, "dp: 0.01", "dp: -0.01"), "case.yaml:2: 'dp': particle spacing must be > 0");
   expect_refused(replace(minimal, "c0: 20", "c0: 0"), "'c0': speed of sound must be > 0");
   expect_refused(minimal, "--set end_time: 'end_time': must be >= 0", {"end_time=-1"});
+  expect_refused(minimal, "--set end_time=: no value after '='", {"end_time="});  // not the default silently
   expect_refused(replace(minimal, "rectangle: [0, 0, 0.2, 0.1]", "rectangle: [0, 0, 0.5, 0.1]"),
                  "does not fit inside the tank");
   expect_refused(minimal, "'gamma'", {"gamma=9"});

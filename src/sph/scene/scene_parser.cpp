@@ -27,6 +27,8 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw SceneError("--set " + assignment + ": expected key=value (for example --set kernel=cubic)");
   std::string key = assignment.substr(0, eq);
+  if (assignment.find_first_not_of(" \t", eq + 1) == std::string::npos)
+    throw SceneError("--set " + assignment + ": no value after '=' (to keep the scene's value, leave the --set out)");
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
