@@ -13,8 +13,11 @@ sph_require(Eigen3_FOUND libeigen3-dev)
 find_package(OpenMP QUIET COMPONENTS CXX)
 sph_require(OpenMP_CXX_FOUND libomp-dev)
 
-find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML IOImage)
+find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingFreeType)
 sph_require(VTK_FOUND libvtk9-dev)
+
+find_package(GIF 5 QUIET)
+sph_require(GIF_FOUND libgif-dev)
 
 find_package(jsoncpp QUIET CONFIG)
 sph_require(jsoncpp_FOUND libjsoncpp-dev)

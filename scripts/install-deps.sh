@@ -7,13 +7,14 @@ packages=(
   build-essential cmake        # compiler and build system
   libeigen3-dev                # small dense linear algebra
   libomp-dev                   # OpenMP runtime (GCC brings its own libgomp; kept for clang builds)
-  libvtk9-dev                  # .vtp/.pvd output for ParaView, PNG writer
+  libvtk9-dev                  # .vtp/.pvd output for ParaView, PNG writer, text on pictures
+  libgif-dev                   # the run's movie (animated GIF)
   libjsoncpp-dev               # summary.json
   libyaml-cpp-dev              # scene files
   libcli11-dev                 # command line
   libgtest-dev                 # unit tests
   libbenchmark-dev             # benchmarks
-  gnuplot-nox                  # validation plots (scripts/plot_dam_break.sh)
+  gnuplot-nox                  # the plots every run draws (diagnostics.png, front.png, ...)
 )
 
 missing=()

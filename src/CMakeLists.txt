@@ -37,14 +37,17 @@ add_library(sph2d
   sph/runner/study.cpp
   sph/runner/diagnostics_plot.cpp
   sph/runner/probe_series.cpp
+  sph/runner/picture_series.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp
   sph/io/vtk_series_writer.cpp
   sph/io/particle_image.cpp
+  sph/io/text.cpp
+  sph/io/gif_movie.cpp
   sph/io/gnuplot.cpp
 )
 target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d
   PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen JsonCpp::JsonCpp yaml-cpp
-  PRIVATE sph_warnings ${VTK_LIBRARIES})
+  PRIVATE sph_warnings ${VTK_LIBRARIES} GIF::GIF)

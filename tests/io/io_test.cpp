@@ -1,5 +1,6 @@
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/file_output.hpp"
+#include "sph/io/gif_movie.hpp"
 #include "sph/io/json_output.hpp"
 #include "sph/io/particle_image.hpp"
 #include "sph/io/vtk_series_writer.hpp"
@@ -16,6 +17,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -260,6 +262,9 @@ Scene small_scene() {
   s.store.add(Particle{1.5, 0.1, 0, 0, 1000, -1e6, m, 0.065, ParticleKind::outlet, 0});
   s.options.box = {0, 0, 2, 1};
   s.options.width = 200;
+  s.options.labels = false;  // the strips below are checked on their own (LabelsAreDrawn)
+  s.options.low_percentile = 0;
+  s.options.high_percentile = 100;
   return s;
 }
 
@@ -340,6 +345,143 @@ TEST_F(IoTest, SideBySideLaysImagesLeftToRight) {
   EXPECT_EQ(c.at(2, 0), background_colour);  // gap
   EXPECT_EQ(c.at(3, 0), (Rgb{20, 20, 20}));
   EXPECT_EQ(c.at(3, 1), background_colour);  // padding below the shorter image
+  const RgbImage grid = tile(images, 1, 1);  // one column: b below a
+  EXPECT_EQ(grid.width, 2);
+  EXPECT_EQ(grid.height, 3 + 1 + 1);
+  EXPECT_EQ(grid.at(0, 4), (Rgb{20, 20, 20}));
+  EXPECT_EQ(grid.at(0, 3), background_colour);
+}
+
+// 1001 fluid particles in a row with p = 0 ... 1000 Pa (1 Pa apart, x = p mm): the default range
+// is the 1st to 99th percentile, 10 .. 990 Pa, with 10 particles below and 10 above.
+struct Ramp {
+  ParticleStore store;
+  ParticleImageOptions options;
+};
+Ramp pressure_ramp() {
+  Ramp r;
+  for (int k = 0; k <= 1000; ++k)
+    r.store.add(Particle{0.001 * k, 0.05, 0, 0, 1000, static_cast<double>(k), 1000 * 0.001 * 0.001, 0.0013, ParticleKind::fluid, 0});
+  r.options.box = {0, 0, 1.0, 0.1};
+  r.options.width = 1000;  // a pixel per particle
+  r.options.radius = 0.0004;
+  r.options.time = 0.25;
+  return r;
+}
+
+TEST_F(IoTest, DefaultColourRangeIsTheFirstToNinetyNinthPercentile) {
+  Ramp r = pressure_ramp();
+  const ColourRange range = colour_range(r.store, r.options);
+  EXPECT_DOUBLE_EQ(range.min, 10.0);
+  EXPECT_DOUBLE_EQ(range.max, 990.0);
+  EXPECT_DOUBLE_EQ(range.below, 10.0 / 1001);
+  EXPECT_DOUBLE_EQ(range.above, 10.0 / 1001);
+
+  const RgbImage im = render_particles(r.store, r.options);
+  const PictureLayout l = picture_layout(r.options);
+  ASSERT_EQ(im.height, l.height);
+  // Particle k covers columns k - 1 and k, and particle k + 1 is drawn over column k: column
+  // k - 1 shows particle k. Their row is the plot's middle, y = 0.05 m.
+  ASSERT_EQ(l.plot_rows, 100);
+  const int row = l.title_rows + 50;
+  EXPECT_EQ(im.at(9, row), viridis(0.0));    // p = 10: the bar's left end
+  EXPECT_EQ(im.at(2, row), viridis(0.0));    // below the range: clipped to it
+  EXPECT_EQ(im.at(499, row), viridis(0.5));  // the median
+  EXPECT_EQ(im.at(989, row), viridis(1.0));  // p = 990: the bar's right end
+  EXPECT_EQ(im.at(997, row), viridis(1.0));
+  // The bar runs from the range's min (left) to its max (right).
+  EXPECT_EQ(im.at(0, l.bar_top), viridis(0.5 / 1000));
+  EXPECT_EQ(im.at(999, l.bar_top + l.bar_rows - 1), viridis(999.5 / 1000));
+
+  r.options.range_min = 0;  // picture_range overrides it
+  r.options.range_max = 2000;
+  const ColourRange fixed = colour_range(r.store, r.options);
+  EXPECT_EQ(fixed.min, 0);
+  EXPECT_EQ(fixed.below + fixed.above, 0);
+  EXPECT_EQ(render_particles(r.store, r.options).at(999, row), viridis(0.5));  // p = 1000
+}
+
+// The title (field, unit, time) and the tick values are drawn: dark pixels where a picture
+// without labels has none, and the particles themselves unchanged.
+TEST_F(IoTest, LabelsAreDrawn) {
+  Ramp r = pressure_ramp();
+  const RgbImage labelled = render_particles(r.store, r.options);
+  r.options.labels = false;
+  const RgbImage plain = render_particles(r.store, r.options);
+  const PictureLayout with = picture_layout([&] { auto o = r.options; o.labels = true; return o; }());
+  const PictureLayout without = picture_layout(r.options);
+  EXPECT_GT(with.title_rows, 0);
+  EXPECT_EQ(without.title_rows, 0);
+  EXPECT_GT(with.height, without.height + with.title_rows);  // the tick values below the bar
+  auto dark_pixels = [](const RgbImage& im, int row0, int row1) {
+    int n = 0;
+    for (int row = row0; row < row1; ++row)
+      for (int col = 0; col < im.width; ++col) {
+        const Rgb c = im.at(col, row);
+        n += c[0] < 100 && c[1] < 100 && c[2] < 100;
+      }
+    return n;
+  };
+  EXPECT_GT(dark_pixels(labelled, 0, with.title_rows), 100);                             // the title
+  EXPECT_GT(dark_pixels(labelled, with.bar_top + with.bar_rows, with.height), 100);     // the ticks
+  EXPECT_EQ(dark_pixels(plain, without.bar_top + without.bar_rows, without.height), 0);
+  for (int row = 0; row < without.plot_rows; ++row)
+    for (int col = 0; col < plain.width; col += 7) ASSERT_EQ(labelled.at(col, with.title_rows + row), plain.at(col, row));
+  EXPECT_EQ(field_label("p"), "pressure [Pa]");
+  EXPECT_EQ(field_label("speed"), "speed [m/s]");
+  EXPECT_EQ(with_caption(plain, "run A").height, plain.height + with.title_rows);  // a strip as tall as the title's
+}
+
+TEST_F(IoTest, DerivedFieldsAndTicks) {
+  ParticleStore store;
+  store.add(Particle{0.5, 0.5, 3, 4, 1010, 0, 1, 0.1, ParticleKind::fluid, 0});
+  ParticleImageOptions o;
+  o.box = {0, 0, 1, 1};
+  o.width = 50;
+  o.low_percentile = 0;
+  o.high_percentile = 100;
+  o.field = "speed";
+  EXPECT_DOUBLE_EQ(colour_range(store, o).min, 5.0 - 0.5);  // |(3, 4)| = 5, a constant field
+  o.field = "density_error";
+  EXPECT_NEAR(colour_range(store, o).max, 0.01 + 0.5, 1e-12);
+  o.field = "no_such_field";
+  EXPECT_THROW(render_particles(store, o), std::invalid_argument);
+  const std::vector<std::string> fields = picture_fields(store);
+  for (const char* f : {"p", "pressure", "rho", "density", "speed", "density_error", "level"})
+    EXPECT_NE(std::find(fields.begin(), fields.end(), f), fields.end()) << f;
+  EXPECT_EQ(nice_ticks(0, 1), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
+  EXPECT_EQ(nice_ticks(-3, 7), (std::vector<double>{-2, 0, 2, 4, 6}));
+  EXPECT_EQ(nice_ticks(-62000, 75000).size(), 7u);  // every 20 kPa from -60 to 60
+  EXPECT_TRUE(nice_ticks(1, 1).empty());
+}
+
+// Frames are stored as they come; a frame that changes nothing is still a frame; the file
+// appears under its name only when the movie is finished.
+TEST_F(IoTest, GifMovieHoldsOneFramePerAdd) {
+  Ramp r = pressure_ramp();
+  r.options.width = 300;
+  const fs::path path = dir_ / "movie.gif";
+  {
+    GifMovie movie(path, 0.1);
+    for (int k = 0; k < 4; ++k) {
+      r.options.time = 0.1 * k;
+      movie.add(render_particles(r.store, r.options));
+    }
+    movie.add(render_particles(r.store, r.options));  // unchanged
+    EXPECT_EQ(movie.frames(), 5u);
+    EXPECT_FALSE(fs::exists(path));
+    EXPECT_TRUE(fs::exists(dir_ / "movie.gif.part"));
+    movie.finish();
+  }
+  EXPECT_TRUE(fs::is_regular_file(path));
+  EXPECT_FALSE(fs::exists(dir_ / "movie.gif.part"));
+  EXPECT_EQ(gif_frame_count(path), 5u);
+  {
+    GifMovie unfinished(dir_ / "kept.gif", 0.1);
+    unfinished.add(render_particles(r.store, r.options));
+  }  // a movie left unfinished (a run that threw) is finished, not lost
+  EXPECT_EQ(gif_frame_count(dir_ / "kept.gif"), 1u);
+  EXPECT_THROW(gif_frame_count(dir_ / "none.gif"), std::runtime_error);
 }
 
 }  // namespace

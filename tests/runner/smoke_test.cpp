@@ -2,11 +2,14 @@
 // (STYLE: "a smoke run of every app and built-in scene").
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
+#include "sph/io/gif_movie.hpp"
+#include "sph/io/particle_image.hpp"
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/scene/builtin_scenes.hpp"
@@ -58,10 +61,63 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "diagnostics.png"));
     EXPECT_EQ(result.summary["diagnostics_plot"].asString(), "diagnostics.png");
   }
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {  // the analysis' own comparison, with the run
+    for (const char* plot : {"front.png", "height.png"}) EXPECT_TRUE(std::filesystem::is_regular_file(dir / plot)) << plot;
+  }
+  EXPECT_FALSE(result.summary.isMember("movie"));  // off unless asked for
   const std::string table = comparison_table({dir, dir});
   EXPECT_NE(table.find("| sph2d_smoke_output | wendland | verlet | 200 | yes |"), std::string::npos) << table;
   compose_pictures({dir, dir}, "pressure_t0.020.png", dir / "both.png");
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "both.png"));
+  std::filesystem::remove_all(dir);
+}
+
+// The movie has a frame at every output time; several fields make one picture; a field the store
+// does not have is refused before the run starts.
+TEST(RunOutput, MovieFramesAndPicturesOfSeveralFields) {
+  const auto dir = std::filesystem::temp_directory_path() / "sph2d_movie_output";
+  std::filesystem::remove_all(dir);
+  const std::string yaml(find_builtin_scene("dam_break")->yaml);
+  const Scene scene = parse_scene(yaml, "dam_break", {"resolution=10", "end_time=0.03", "vtk=off", "movie=on",
+                                                      "pictures=[0.02]", "picture_field=[pressure, speed]"});
+  const RunResult result = run_scene(scene, {dir, true, false, nullptr});
+  ASSERT_TRUE(result.stable) << result.diagnosis;
+  EXPECT_EQ(result.summary["movie"]["frames"].asUInt64(), 4u);  // t = 0, 0.01, 0.02, 0.03
+  EXPECT_EQ(io::gif_frame_count(dir / "movie.gif"), 4u);
+  const Json::Value& picture = result.summary["pictures"][0];
+  EXPECT_EQ(picture["file"].asString(), "pressure-speed_t0.020.png");
+  const io::RgbImage both = io::read_png(dir / picture["file"].asString());
+  EXPECT_EQ(both.width, 900 + 16 + 900);
+  for (const char* field : {"pressure", "speed"}) {
+    const Json::Value& range = picture["fields"][field];
+    EXPECT_LT(range["colour_min"].asDouble(), range["colour_max"].asDouble()) << field;
+    EXPECT_NEAR(range["below_range"].asDouble() + range["above_range"].asDouble(), 0.02, 0.01) << field;
+  }
+  const Scene bad = parse_scene(yaml, "dam_break", {"resolution=10", "picture_field=vorticity"});
+  try {
+    run_scene(bad, {dir / "bad", true, false, nullptr});
+    ADD_FAILURE() << "a field the store does not have was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("picture_field: no field 'vorticity'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "diagnostics.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// An interrupted run keeps its plots, its movie and its summary.
+TEST(RunOutput, InterruptedRunWritesItsPlotsAndMovie) {
+  const auto dir = std::filesystem::temp_directory_path() / "sph2d_interrupted_output";
+  std::filesystem::remove_all(dir);
+  const Scene scene = parse_scene(std::string(find_builtin_scene("dam_break")->yaml), "dam_break",
+                                  {"resolution=10", "vtk=off", "movie=on"});
+  const std::atomic<bool> stop{true};  // as a signal handler leaves it: stops before the first step
+  const RunResult result = run_scene(scene, {dir, true, false, &stop});
+  EXPECT_TRUE(result.interrupted);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "summary.json"));
+  EXPECT_EQ(io::gif_frame_count(dir / "movie.gif"), 1u);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    for (const char* plot : {"diagnostics.png", "probes.png"}) EXPECT_TRUE(std::filesystem::is_regular_file(dir / plot)) << plot;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -11,6 +11,8 @@
 #include "sph/diagnostics/gas_breakthrough.hpp"
 #include "sph/solver/solver.hpp"
 #include "sph/io/csv_writer.hpp"
+#include "sph/io/file_output.hpp"
+#include "sph/io/gnuplot.hpp"
 
 namespace sph {
 
@@ -36,6 +38,26 @@ Json::Value error_history(const std::vector<double>& times, const std::vector<st
   v["max_over_time"] = worst;
   return v;
 }
+
+// front.png and height.png: the run against Martin & Moyce's tables.
+constexpr const char* dam_break_plot = R"(# Drawn by sph run; rerun with: gnuplot dam_break.gp (in this folder)
+set datafile separator ','
+set key autotitle columnhead
+set terminal pngcairo size 900,600 font ',12' noenhanced
+set grid
+set output 'front.png'
+set title 'Surge front: SPH against Martin & Moyce (1952), Table 2'
+set xlabel 'T = t sqrt(2g/L)'; set ylabel 'Z = x / L'
+set xrange [0:4]; set yrange [1:4.2]
+set key left top
+plot 'dam_break_validation.csv' using 1:2 with lines lw 2 title 'SPH', 'martin_moyce_front.csv' using 1:2 with points pt 7 ps 1.4 title 'Martin & Moyce 1952'
+set output 'height.png'
+set title 'Column height at the back wall: SPH against Martin & Moyce (1952), Table 6'
+set xlabel 'tau = t sqrt(g/L)'; set ylabel 'H = eta / 2L'
+set xrange [0:8]; set yrange [0:1.05]
+set key right top
+plot 'dam_break_validation.csv' using 3:4 with lines lw 2 title 'SPH', 'martin_moyce_height.csv' using 1:2 with points pt 7 ps 1.4 title 'Martin & Moyce 1952'
+)";
 
 // Front and residual column height, compared with Martin & Moyce (1952).
 class DamBreakProbe final : public AnalysisProbe {
@@ -63,13 +85,15 @@ class DamBreakProbe final : public AnalysisProbe {
       tau.push_back(times[k] * std::sqrt(g_ / a_.L));
       H.push_back(values[k][1] / a_.column_height);
     }
-    if (out_dir) {  // for scripts/plot_dam_break.sh
+    if (out_dir) {  // plotted here; scripts/plot_dam_break.sh overlays several runs
       io::CsvWriter sim(*out_dir / "dam_break_validation.csv", {"T", "Z", "tau", "H"});
       for (std::size_t k = 0; k < T.size(); ++k) sim.write_row({T[k], Z[k], tau[k], H[k]});
       io::CsvWriter front(*out_dir / "martin_moyce_front.csv", {"T", "Z"});
       for (const ExperimentPoint& e : martin_moyce_front()) front.write_row({e.time, e.value});
       io::CsvWriter height(*out_dir / "martin_moyce_height.csv", {"tau", "H"});
       for (const ExperimentPoint& e : martin_moyce_height()) height.write_row({e.time, e.value});
+      io::write_file_atomic(*out_dir / "dam_break.gp", dam_break_plot);
+      io::run_gnuplot(*out_dir, "dam_break.gp");
     }
     const double tank_length = geometry_.tank_length / a_.L;
     Json::Value v;

@@ -81,7 +81,7 @@ std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
 void compose_pictures(const std::vector<std::filesystem::path>& runs, const std::string& name,
                       const std::filesystem::path& out) {
   std::vector<io::RgbImage> images;
-  for (const auto& run : runs) images.push_back(io::read_png(run / name));
+  for (const auto& run : runs) images.push_back(io::with_caption(io::read_png(run / name), run.filename().string()));
   io::write_png(out, io::side_by_side(images, 16));
 }
 

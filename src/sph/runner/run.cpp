@@ -15,10 +15,10 @@
 #include "sph/diagnostics/stability_criteria.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/json_output.hpp"
-#include "sph/io/particle_image.hpp"
 #include "sph/io/vtk_series_writer.hpp"
-#include "sph/runner/diagnostics_plot.hpp"
 #include "sph/runner/analysis_probe.hpp"
+#include "sph/runner/diagnostics_plot.hpp"
+#include "sph/runner/picture_series.hpp"
 #include "sph/runner/probe_series.hpp"
 
 namespace sph {
@@ -108,32 +108,6 @@ std::vector<double> csv_values(const Row& r, const Row& first) {
   return v;
 }
 
-io::WorldBox picture_box(const Scene& scene) {
-  const Domain& d = scene.solver.domain;
-  double top = -std::numeric_limits<double>::infinity();
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0;
-  for (const FluidRegion& f : scene.fluids) {
-    const Rectangle b = bounding_box(f.shape);
-    top = std::max(top, b.y1);
-    x0 = std::min(x0, b.x0);
-    x1 = std::max(x1, b.x1);
-    y0 = std::min(y0, b.y0);
-  }
-  // The fluid's box, widened to the domain where that is finite; 1.5 x the fluid height upwards.
-  io::WorldBox box{x0, y0, x1, y0 + 1.5 * (top - y0)};
-  if (std::isfinite(d.x_min)) box.x0 = d.x_min;
-  if (std::isfinite(d.x_max)) box.x1 = d.x_max;
-  if (std::isfinite(d.y_min)) box.y0 = d.y_min;
-  if (std::isfinite(d.y_max)) box.y1 = std::min(box.y1, d.y_max);
-  return box;
-}
-
-std::string format_time_tag(double t) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", t);
-  return buffer;
-}
-
 void print_progress(const Solver& solver, const Scene& scene, std::size_t particles, TimeStepLimit limit, double dt,
                     double wall_seconds, bool to_terminal) {
   const double rate = wall_seconds > 0.0 ? static_cast<double>(solver.steps()) / wall_seconds : 0.0;
@@ -177,6 +151,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                              !(domain.periodic_x && scene.solver.gravity_x != 0.0) &&
                              !(domain.periodic_y && scene.solver.gravity_y != 0.0);
 
+  PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);  // checks its fields first
   std::unique_ptr<io::VtkSeriesWriter> vtk;
   std::unique_ptr<io::CsvWriter> csv;
   if (options.write_files) {
@@ -184,13 +159,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(probe.get()));
   }
   ProbeSeries probe_series(scene, options.write_files ? &options.out_dir : nullptr);
-  io::ParticleImageOptions picture;
-  picture.field = scene.output.picture_field;
-  picture.box = picture_box(scene);
-  picture.width = 900;
-  if (scene.output.picture_range) std::tie(picture.range_min, picture.range_max) = *scene.output.picture_range;
-  std::vector<io::RgbImage> pictures;
-  Json::Value picture_list(Json::arrayValue);
 
   std::vector<Row> rows;
   std::map<TimeStepLimit, std::size_t> limit_counts;
@@ -209,6 +177,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     if (csv) csv->write_row(csv_values(row, rows.front()));
     probe_series.record(store, solver.time());
     if (vtk) vtk->write(store, solver.time());
+    pictures.movie_frame(store, solver.time());
     const double e0 = energy(rows.front());
     std::optional<double> gain;
     if (energy_judged && e0 != 0.0) gain = (energy(row) - e0) / std::abs(e0);
@@ -227,20 +196,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
   OutputSchedule schedule(scene);
   auto draw_pictures = [&]() {
-    for (double t : schedule.pictures_due(solver.time())) {
-      if (!options.write_files) continue;
-      io::RgbImage image = io::render_particles(store, picture);
-      const std::string name = scene.output.picture_field + "_t" + format_time_tag(t) + ".png";
-      io::write_png(options.out_dir / name, image);
-      const io::ColourRange range = io::colour_range(store, picture);
-      Json::Value p;
-      p["file"] = name;
-      p["time"] = t;
-      p["colour_min"] = range.min;
-      p["colour_max"] = range.max;
-      picture_list.append(p);
-      pictures.push_back(std::move(image));
-    }
+    for (double t : schedule.pictures_due(solver.time())) pictures.picture(store, t);
   };
 
   const bool terminal = options.progress && isatty(STDERR_FILENO);
@@ -298,8 +254,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     print_progress(solver, scene, store.size(), last_limit, last_dt, wall_seconds, terminal);
     if (terminal) std::fprintf(stderr, "\n");
   }
-  if (options.write_files && pictures.size() > 1)
-    io::write_png(options.out_dir / "pictures.png", io::side_by_side(pictures));
 
   Json::Value& s = result.summary;
   s["scene"] = scene.name;
@@ -399,7 +353,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     s["validation"] = probe->summarise(times, values, options.write_files ? &options.out_dir : nullptr);
   }
   if (!scene.probes.empty()) s["probes"] = probe_series.finish();
-  s["pictures"] = picture_list;
+  pictures.finish(s);
   if (options.write_files) {
     s["diagnostics_plot"] = write_diagnostics_plot(options.out_dir, criteria) ? "diagnostics.png" : "";
     io::write_json(options.out_dir / "summary.json", s);

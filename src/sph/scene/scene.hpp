@@ -75,8 +75,9 @@ struct OutputOptions {
   double interval = 0.01;             // diagnostics row and VTK frame every `interval` seconds
   bool vtk = true;
   std::vector<double> picture_times;  // PNG pictures of the particles at these times
-  std::string picture_field = "pressure";
-  std::optional<std::pair<double, double>> picture_range;  // colour range; none: automatic
+  std::vector<std::string> picture_fields = {"pressure"};  // several: side by side in one picture
+  std::optional<std::pair<double, double>> picture_range;  // colour range; none: 1st-99th percentile
+  bool movie = false;                 // movie.gif: a picture at every output time
 };
 
 // What a scene is compared with, automatically (diagnostics.csv and summary.json).

@@ -587,7 +587,8 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
     require(t >= 0.0, top, "pictures", "picture times must be >= 0");
     if (t <= scene.end_time) scene.output.picture_times.push_back(t);
   }
-  scene.output.picture_field = top.word("picture_field", "pressure");
+  scene.output.picture_fields = top.words("picture_field", {"pressure"});
+  scene.output.movie = top.choice("movie", {"on", "off"}, "off") == "on";
 
   const std::string range_key = "picture_range";
   if (top.has(range_key)) {

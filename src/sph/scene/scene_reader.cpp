@@ -91,6 +91,22 @@ std::string SceneSection::word(const std::string& key, const std::string& fallba
   return node.Scalar();
 }
 
+std::vector<std::string> SceneSection::words(const std::string& key, const std::vector<std::string>& fallback) const {
+  if (!has(key)) {
+    read_.insert(key);
+    return fallback;
+  }
+  const YAML::Node node = child(key);
+  if (node.IsScalar()) return {node.Scalar()};
+  if (!node.IsSequence() || node.size() == 0) fail(key, "expected a word or a list of words, got " + describe(node));
+  std::vector<std::string> values;
+  for (const YAML::Node& item : node) {
+    if (!item.IsScalar()) fail(key, "expected a word or a list of words, got " + describe(item) + " in the list");
+    values.push_back(item.Scalar());
+  }
+  return values;
+}
+
 std::string SceneSection::choice(const std::string& key, std::initializer_list<const char*> choices,
                                  const char* fallback) const {
   const std::string value = word(key, fallback);

@@ -35,6 +35,8 @@ class SceneSection {
   double number(const std::string& key, double fallback) const;
   int integer(const std::string& key, int fallback) const;
   std::string word(const std::string& key, const std::string& fallback) const;
+  // One word or a list of them; `fallback` when the key is absent.
+  std::vector<std::string> words(const std::string& key, const std::vector<std::string>& fallback) const;
   // A word from a closed set; the message lists the choices.
   std::string choice(const std::string& key, std::initializer_list<const char*> choices, const char* fallback) const;
   std::vector<double> numbers(const std::string& key, std::size_t count) const;  // exactly `count`

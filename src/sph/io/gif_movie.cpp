@@ -1,0 +1,150 @@
+#include "sph/io/gif_movie.hpp"
+
+#include <gif_lib.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "sph/io/file_output.hpp"
+
+namespace sph::io {
+
+namespace {
+
+constexpr int palette_size = 256;
+constexpr int transparent = 255;  // unchanged since the previous frame
+
+// 0..199 viridis, 200 background, 201 wall, 202 outlet, 203 black, 204..254 greys (antialiased
+// text on white), 255 transparent.
+const std::array<Rgb, palette_size>& palette() {
+  static const std::array<Rgb, palette_size> colours = [] {
+    std::array<Rgb, palette_size> c{};
+    for (int k = 0; k < 200; ++k) c[static_cast<std::size_t>(k)] = viridis(k / 199.0);
+    c[200] = background_colour;
+    c[201] = wall_colour;
+    c[202] = outlet_colour;
+    c[203] = non_finite_colour;
+    for (int k = 204; k < 255; ++k) {
+      const auto g = static_cast<std::uint8_t>(std::lround(255.0 * (k - 203) / 52.0));
+      c[static_cast<std::size_t>(k)] = {g, g, g};
+    }
+    c[transparent] = background_colour;
+    return c;
+  }();
+  return colours;
+}
+
+}  // namespace
+
+GifMovie::GifMovie(std::filesystem::path path, double delay)
+    : path_(std::move(path)), partial_(path_.string() + ".part"),
+      delay_centiseconds_(std::max(2, static_cast<int>(std::lround(100.0 * delay)))) {
+  ensure_directory(path_.parent_path().empty() ? std::filesystem::path(".") : path_.parent_path());
+  int error = 0;
+  gif_ = EGifOpenFileName(partial_.c_str(), false, &error);
+  if (!gif_) fail("cannot create", error);
+  EGifSetGifVersion(gif_, true);
+}
+
+GifMovie::~GifMovie() {
+  try {
+    finish();
+  } catch (const std::exception&) {  // a destructor must not throw; the .part file stays
+  }
+}
+
+void GifMovie::fail(const char* what, int error) const {
+  throw std::runtime_error(std::string("sph::io: ") + what + " the movie '" + partial_.string() + "': " + GifErrorString(error));
+}
+
+std::uint8_t GifMovie::index_of(Rgb c) {
+  const std::uint32_t key = (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+  if (const auto it = nearest_.find(key); it != nearest_.end()) return it->second;
+  int best = 0, best_distance = 1 << 30;
+  for (int k = 0; k < transparent; ++k) {
+    const Rgb& p = palette()[static_cast<std::size_t>(k)];
+    const int d = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]);
+    if (d < best_distance) best = k, best_distance = d;
+  }
+  return nearest_[key] = static_cast<std::uint8_t>(best);
+}
+
+void GifMovie::add(const RgbImage& image) {
+  if (!gif_) throw std::logic_error("GifMovie::add after finish()");
+  if (frames_ == 0) {
+    std::vector<GifColorType> colours;
+    for (const Rgb& c : palette()) colours.push_back({c[0], c[1], c[2]});
+    ColorMapObject* map = GifMakeMapObject(palette_size, colours.data());
+    const int status = EGifPutScreenDesc(gif_, image.width, image.height, 8, 200, map);
+    GifFreeMapObject(map);
+    if (status != GIF_OK) fail("cannot write", gif_->Error);
+    // Loop for ever (the NETSCAPE2.0 application extension).
+    const unsigned char loop[] = {1, 0, 0};
+    if (EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) != GIF_OK ||
+        EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0") != GIF_OK || EGifPutExtensionBlock(gif_, 3, loop) != GIF_OK ||
+        EGifPutExtensionTrailer(gif_) != GIF_OK)
+      fail("cannot write", gif_->Error);
+    previous_ = RgbImage{image.width, image.height, std::vector<std::uint8_t>(3 * static_cast<std::size_t>(image.width) * image.height, 0)};
+  }
+  // The frame on the movie's canvas, and the rectangle that changed since the previous one.
+  const int width = previous_.width, height = previous_.height;
+  RgbImage frame{width, height, std::vector<std::uint8_t>(previous_.rgb.size())};
+  int c0 = width, c1 = -1, r0 = height, r1 = -1;
+  for (int row = 0; row < height; ++row)
+    for (int col = 0; col < width; ++col) {
+      const Rgb c = row < image.height && col < image.width ? image.at(col, row) : background_colour;
+      frame.set(col, row, c);
+      if (frames_ == 0 || c != previous_.at(col, row)) c0 = std::min(c0, col), c1 = std::max(c1, col), r0 = std::min(r0, row), r1 = std::max(r1, row);
+    }
+  if (c1 < 0) c0 = c1 = r0 = r1 = 0;  // nothing changed: one transparent pixel keeps the frame's delay
+
+  GraphicsControlBlock control{DISPOSE_DO_NOT, false, delay_centiseconds_, transparent};
+  GifByteType extension[4];
+  EGifGCBToExtension(&control, extension);
+  if (EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, 4, extension) != GIF_OK ||
+      EGifPutImageDesc(gif_, c0, r0, c1 - c0 + 1, r1 - r0 + 1, false, nullptr) != GIF_OK)
+    fail("cannot write", gif_->Error);
+  std::vector<GifPixelType> line(static_cast<std::size_t>(c1 - c0 + 1));
+  for (int row = r0; row <= r1; ++row) {
+    for (int col = c0; col <= c1; ++col) {
+      const Rgb c = frame.at(col, row);
+      line[static_cast<std::size_t>(col - c0)] =
+          frames_ > 0 && c == previous_.at(col, row) ? static_cast<GifPixelType>(transparent) : index_of(c);
+    }
+    if (EGifPutLine(gif_, line.data(), static_cast<int>(line.size())) != GIF_OK) fail("cannot write", gif_->Error);
+  }
+  previous_ = std::move(frame);
+  ++frames_;
+}
+
+void GifMovie::finish() {
+  if (!gif_) return;
+  int error = 0;
+  const int status = EGifCloseFile(gif_, &error);
+  gif_ = nullptr;
+  if (status != GIF_OK) fail("cannot close", error);
+  std::error_code ec;
+  namespace fs = std::filesystem;  // giflib creates the file owner-only; a movie is for sharing
+  fs::permissions(partial_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
+  fs::rename(partial_, path_, ec);
+  if (ec) throw std::runtime_error("sph::io: cannot rename '" + partial_.string() + "' to '" + path_.string() + "': " + ec.message());
+}
+
+std::size_t gif_frame_count(const std::filesystem::path& path) {
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(path.c_str(), &error);
+  if (!gif) throw std::runtime_error("sph::io: cannot open the movie '" + path.string() + "': " + GifErrorString(error));
+  const bool read = DGifSlurp(gif) == GIF_OK;
+  const std::size_t count = read ? static_cast<std::size_t>(gif->ImageCount) : 0;
+  const int slurp_error = gif->Error;
+  DGifCloseFile(gif, &error);
+  if (!read) throw std::runtime_error("sph::io: cannot read the movie '" + path.string() + "': " + GifErrorString(slurp_error));
+  return count;
+}
+
+}  // namespace sph::io

@@ -1,0 +1,47 @@
+#pragma once
+// An animated GIF of the run's pictures (giflib): small enough to mail, played by every browser
+// and image viewer. Frames are written as they come, to NAME.part, renamed when the movie ends.
+// The palette is fixed, not fitted: viridis, the pictures' greys and the wall and outlet colours,
+// which is every colour a particle picture uses (sph/io/particle_image.hpp).
+
+#include <cstdint>
+#include <filesystem>
+#include <unordered_map>
+
+#include "sph/io/particle_image.hpp"
+
+struct GifFileType;
+
+namespace sph::io {
+
+class GifMovie {
+ public:
+  // `delay` between frames [s]; the movie loops.
+  GifMovie(std::filesystem::path path, double delay);
+  ~GifMovie();  // finishes the movie if finish() was not called (what was drawn is kept)
+  GifMovie(const GifMovie&) = delete;
+  GifMovie& operator=(const GifMovie&) = delete;
+
+  // A frame; the first sets the movie's size, later ones are cropped or padded to it. Only the
+  // rectangle that changed since the previous frame is stored.
+  void add(const RgbImage& frame);
+  std::size_t frames() const { return frames_; }
+  // Closes the file and renames it into place (std::runtime_error naming the path on failure).
+  void finish();
+
+ private:
+  std::uint8_t index_of(Rgb colour);
+  void fail(const char* what, int error) const;
+
+  std::filesystem::path path_, partial_;
+  int delay_centiseconds_;
+  GifFileType* gif_ = nullptr;
+  RgbImage previous_;
+  std::size_t frames_ = 0;
+  std::unordered_map<std::uint32_t, std::uint8_t> nearest_;  // colour -> palette index, as met
+};
+
+// The number of frames in a GIF file (for tests and checks); std::runtime_error if unreadable.
+std::size_t gif_frame_count(const std::filesystem::path& path);
+
+}  // namespace sph::io

@@ -1,0 +1,126 @@
+#include "sph/runner/picture_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace sph {
+
+namespace {
+
+constexpr int picture_width = 900;   // pixels, for each field
+constexpr int movie_width = 480;     // small enough to mail: the default dam break's movie is ~1 MB
+constexpr double movie_frame_delay = 0.1;  // [s]: the default dam break's 100 outputs in 10 s
+constexpr int sheet_columns = 3;
+
+// The fluid's box, widened to the domain where that is finite; 1.5 x the fluid height upwards.
+io::WorldBox picture_box(const Scene& scene) {
+  const Domain& d = scene.solver.domain;
+  double top = -std::numeric_limits<double>::infinity();
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0;
+  for (const FluidRegion& f : scene.fluids) {
+    const Rectangle b = bounding_box(f.shape);
+    top = std::max(top, b.y1);
+    x0 = std::min(x0, b.x0);
+    x1 = std::max(x1, b.x1);
+    y0 = std::min(y0, b.y0);
+  }
+  io::WorldBox box{x0, y0, x1, y0 + 1.5 * (top - y0)};
+  if (std::isfinite(d.x_min)) box.x0 = d.x_min;
+  if (std::isfinite(d.x_max)) box.x1 = d.x_max;
+  if (std::isfinite(d.y_min)) box.y0 = d.y_min;
+  if (std::isfinite(d.y_max)) box.y1 = std::min(box.y1, d.y_max);
+  return box;
+}
+
+std::string time_tag(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", t);
+  return buffer;
+}
+
+}  // namespace
+
+PictureSeries::PictureSeries(const Scene& scene, const ParticleStore& store, const std::filesystem::path* out_dir) {
+  for (const std::string& field : scene.output.picture_fields) {
+    io::ParticleImageOptions o;
+    o.field = field;
+    o.box = picture_box(scene);
+    o.rho0 = scene.solver.eos.rho0;
+    if (scene.output.picture_range) std::tie(o.range_min, o.range_max) = *scene.output.picture_range;
+    const std::vector<std::string> known = io::picture_fields(store);
+    if (std::find(known.begin(), known.end(), field) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument("picture_field: no field '" + field + "' to picture (choose " + list + ")");
+    }
+    fields_.push_back(o);
+    name_ += (name_.empty() ? "" : "-") + field;
+  }
+  if (!out_dir) return;
+  dir_ = *out_dir;
+  if (!scene.output.movie) return;
+  movie_ = std::make_unique<io::GifMovie>(dir_ / "movie.gif", movie_frame_delay);
+  movie_fields_ = fields_;
+  movie_range_set_.assign(fields_.size(), false);
+}
+
+io::RgbImage PictureSeries::render(const ParticleStore& store, std::vector<io::ParticleImageOptions> fields, double t,
+                                   int width, Json::Value* ranges) const {
+  std::vector<io::RgbImage> images;
+  for (io::ParticleImageOptions& o : fields) {
+    o.width = width;
+    o.time = t;
+    images.push_back(io::render_particles(store, o));
+    if (!ranges) continue;
+    const io::ColourRange r = io::colour_range(store, o);
+    Json::Value& range = (*ranges)[o.field];
+    range["colour_min"] = r.min;
+    range["colour_max"] = r.max;
+    range["below_range"] = r.below;  // shares of the fluid particles
+    range["above_range"] = r.above;
+  }
+  return images.size() == 1 ? std::move(images.front()) : io::side_by_side(images, 16);
+}
+
+void PictureSeries::picture(const ParticleStore& store, double t) {
+  if (dir_.empty()) return;
+  Json::Value entry;
+  entry["file"] = name_ + "_t" + time_tag(t) + ".png";
+  entry["time"] = t;
+  io::RgbImage image = render(store, fields_, t, picture_width, &entry["fields"]);
+  io::write_png(dir_ / entry["file"].asString(), image);
+  list_.append(entry);
+  pictures_.push_back(std::move(image));
+}
+
+void PictureSeries::movie_frame(const ParticleStore& store, double t) {
+  if (!movie_) return;
+  for (std::size_t k = 0; k < fields_.size(); ++k) {
+    const io::ParticleImageOptions& picture = fields_[k];
+    if (!std::isnan(picture.range_min) && !std::isnan(picture.range_max)) continue;  // picture_range: fixed
+    io::ParticleImageOptions& o = movie_fields_[k];
+    const io::ColourRange frame = io::colour_range(store, picture);
+    // A constant field (the speed at t = 0) is shown but does not set the scale.
+    const bool widen = movie_range_set_[k] && !frame.constant;
+    if (!frame.constant) movie_range_set_[k] = true;
+    else if (movie_range_set_[k]) continue;
+    o.range_min = widen ? std::min(o.range_min, frame.min) : frame.min;
+    o.range_max = widen ? std::max(o.range_max, frame.max) : frame.max;
+    o.range_note = "colours: widest 1-99 percentile so far";
+  }
+  movie_->add(render(store, movie_fields_, t, movie_width, nullptr));
+}
+
+void PictureSeries::finish(Json::Value& summary) {
+  summary["pictures"] = list_;
+  if (pictures_.size() > 1) io::write_png(dir_ / "pictures.png", io::tile(pictures_, fields_.size() == 1 ? sheet_columns : 1));
+  if (!movie_) return;
+  movie_->finish();
+  summary["movie"]["file"] = "movie.gif";
+  summary["movie"]["frames"] = static_cast<Json::UInt64>(movie_->frames());
+}
+
+}  // namespace sph
