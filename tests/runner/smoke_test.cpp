@@ -30,6 +30,26 @@ TEST_P(BuiltinSceneSmoke, RunsAFewStepsStably) {
   EXPECT_EQ(result.summary["stability"]["mass_balance_error"].asDouble(), 0.0);
 }
 
+// An analysis without plots of its own gets analysis.png: its columns against time, the exact
+// solution in its column's panel.
+TEST(RunOutput, AnalysisColumnsArePlotted) {
+  const auto dir = std::filesystem::temp_directory_path() / "sph2d_analysis_plot";
+  std::filesystem::remove_all(dir);
+  const Scene scene = parse_scene(std::string(find_builtin_scene("poiseuille")->yaml), "poiseuille",
+                                  {"end_time=0.02", "output_interval=0.01", "vtk=off"});
+  const RunResult result = run_scene(scene, {dir, true, false, nullptr});
+  ASSERT_TRUE(result.stable) << result.diagnosis;
+  std::ifstream gp(dir / "analysis.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("(column('centre_velocity_exact')) with lines lw 1.5 title 'exact'"), std::string::npos) << script;
+  EXPECT_EQ(script.find("set title 'centre_velocity_exact'"), std::string::npos);  // no panel of its own
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "analysis.png"));
+    EXPECT_EQ(result.summary["analysis_plot"].asString(), "analysis.png");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinSceneSmoke, ::testing::ValuesIn([] {
                            std::vector<std::string> names;
                            for (const BuiltinScene& s : builtin_scenes()) names.emplace_back(s.name);

@@ -68,6 +68,7 @@ class DamBreakProbe final : public AnalysisProbe {
                  std::get<TankWalls>(scene.walls.front().shape).interior.x1 - a.wall_x};
   }
   std::vector<std::string> columns() const override { return {"front_x", "column_height"}; }
+  bool draws_own_plots() const override { return true; }  // front.png, height.png
   std::vector<double> measure(const ParticleStore& s, double) const override {
     const DamBreakState d = measure_dam_break(s, geometry_, dp_);
     return {d.front_x, d.column_height};

@@ -24,6 +24,8 @@ class AnalysisProbe {
   virtual std::optional<std::string> finished(double /*t*/, const std::vector<double>& /*row*/) { return std::nullopt; }
   // Picture times the analysis has come to ask for since it was last asked (after finished()).
   virtual std::vector<double> picture_times() { return {}; }
+  // Whether summarise() draws the analysis' plots itself; otherwise the runner plots columns().
+  virtual bool draws_own_plots() const { return false; }
   // The comparison over the whole run; `out_dir` (may be null) for extra files.
   virtual Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
                                 const std::filesystem::path* out_dir) const = 0;

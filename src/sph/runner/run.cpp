@@ -351,6 +351,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       values.push_back(r.probe);
     }
     s["validation"] = probe->summarise(times, values, options.write_files ? &options.out_dir : nullptr);
+    if (options.write_files && !probe->draws_own_plots() && write_analysis_plot(options.out_dir, probe->columns()))
+      s["analysis_plot"] = "analysis.png";
   }
   if (!scene.probes.empty()) s["probes"] = probe_series.finish();
   pictures.finish(s);
