@@ -25,3 +25,7 @@ sph_test(scene_test scene/scene_test.cpp)
 sph_test(diagnostics_test diagnostics/dam_break_test.cpp diagnostics/stability_test.cpp diagnostics/gas_breakthrough_test.cpp diagnostics/probes_test.cpp)
 sph_test(runner_test runner/smoke_test.cpp runner/study_test.cpp runner/tank_drain_test.cpp)
 target_compile_definitions(runner_test PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # reads docs/examples/
+
+# The real binary on hostile input: exit codes, messages, signals (tests/app/cli_test.sh).
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sph>)
+set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

@@ -30,7 +30,11 @@
 namespace {
 
 std::atomic<bool> stop_requested{false};
-void request_stop(int) { stop_requested = true; }
+std::atomic<int> stop_signal{0};
+void request_stop(int signal) {
+  stop_signal = signal;
+  stop_requested = true;
+}
 
 int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
         bool quiet) {
@@ -56,7 +60,9 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
   if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
   else if (s.isMember("instability")) std::fprintf(stderr, "sph: flagged: %s\n", s["instability"]["text"].asCString());
   const Json::Value& v = s["validation"];
-  if (v.isMember("front_vs_T")) {
+  if (v.isMember("front_vs_T") && v["front_vs_T"]["points"].asUInt() == 0) {
+    std::fprintf(stderr, "sph: Martin & Moyce: nothing compared (the run ended before the experiment's first point)\n");
+  } else if (v.isMember("front_vs_T")) {
     std::fprintf(stderr,
                  "sph: Martin & Moyce front Z(T): RMS %.3f L, max %.3f L (%u points); after a delay of %.3f in T: RMS %.3f L\n"
                  "sph: Martin & Moyce height H(tau): RMS %.3f, max %.3f (%u points)\n",
@@ -73,7 +79,8 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
   // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
-  if (result.interrupted) return 130;
+  // Interrupted: 128 + the signal, as a shell reports it (130 for Ctrl-C, 143 for SIGTERM).
+  if (result.interrupted) return 128 + (stop_signal.load() ? stop_signal.load() : SIGINT);
   return result.diagnosis.empty() ? 0 : 3;
 }
 

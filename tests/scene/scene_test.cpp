@@ -298,11 +298,25 @@ TEST(SceneErrors, ImpossibleValues) {
   expect_refused(replace(minimal, "c0: 20", "c0: 0"), "'c0': speed of sound must be > 0");
   expect_refused(minimal, "--set end_time: 'end_time': must be >= 0", {"end_time=-1"});
   expect_refused(minimal, "--set end_time=: no value after '='", {"end_time="});  // not the default silently
+  // A value derived from parameters names them (issue 13: --set L=-1 named only dp).
+  expect_refused("parameters: {L: 0.2, n: 20}\n" + replace(minimal, "dp: 0.01", "dp: L/n"), "(from L/n, L = -1 (--set), n = 20)",
+                 {"L=-1"});
+  expect_refused("hello\n", "case.yaml:1: a scene is a mapping of keys");  // not yaml-cpp's own words
+  expect_refused(replace(minimal, "name: box", "name: ../elsewhere"), "'name': must be a plain name");
   expect_refused(replace(minimal, "rectangle: [0, 0, 0.2, 0.1]", "rectangle: [0, 0, 0.5, 0.1]"),
                  "does not fit inside the tank");
   expect_refused(minimal, "'gamma'", {"gamma=9"});
   expect_refused(minimal, "'cfl'", {"cfl=2"});
   expect_refused(minimal, "'background_pressure': must be >= 0", {"background_pressure=-1"});
+}
+
+// Issue 13: a key given twice was accepted and its first value used.
+TEST(SceneErrors, DuplicateKeysAreRefused) {
+  expect_refused(replace(minimal, "c0: 20", "c0: 20\nc0: 30"), "case.yaml:4: 'c0' is given twice (first on line 3)");
+  expect_refused(replace(minimal, "  - tank: [0, 0, 0.4, 0.3]", "  - tank: [0, 0, 0.4, 0.3]\n    layers: 2\n    layers: 3"),
+                 "'walls.0.layers' is given twice");
+  expect_refused("parameters: {L: 1, L: 2}\n" + minimal, "'parameters.L' is given twice");
+  EXPECT_EQ(refusal(minimal), "");
 }
 
 // Issue 4's bad input: refused with a message naming the region.
@@ -355,8 +369,8 @@ namespace {
 // Issue 11's bad input for the tank: refused before the run, naming the parameter or the key.
 TEST(SceneErrors, TankDrainGeometryIsChecked) {
   const std::string tank(find_builtin_scene("tank_drain")->yaml);
-  expect_refused(tank, "V: the outflow velocity must be > 0 (got V = 0", {"V=0"});
-  expect_refused(tank, "V: the outflow velocity must be > 0 (got V = -1", {"V=-1"});
+  expect_refused(tank, "V: the outflow velocity must be > 0, got 0.000000 (from V, V = 0 (--set))", {"V=0"});
+  expect_refused(tank, "V: the outflow velocity must be > 0, got -1.000000", {"V=-1"});
   expect_refused(tank, "hole: the drain must be narrower than the tank", {"hole=0.3"});
   expect_refused(tank, "H: the water must not be deeper than the tank", {"H=0.2"});
   expect_refused(tank, "plate_gap: the plate must stand above the bottom", {"plate_gap=0"});

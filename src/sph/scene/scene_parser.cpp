@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "sph/scene/scene.hpp"
@@ -12,13 +13,38 @@ namespace sph {
 
 namespace {
 
+// YAML keeps a key written twice in one mapping and yaml-cpp reads the first; we refuse it, so
+// that no value of the file is silently ignored.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& source_name) {
+  if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k) refuse_duplicate_keys(node[k], path + std::to_string(k) + ".", source_name);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : "";
+    const int line = item.first.Mark().line + 1;
+    if (const auto [it, fresh] = lines.emplace(key, line); !fresh)
+      throw SceneError(source_name + ":" + std::to_string(line) + ": '" + path + key + "' is given twice (first on line " +
+                       std::to_string(it->second) + ")");
+    refuse_duplicate_keys(item.second, path + key + ".", source_name);
+  }
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& source_name) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw SceneError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
+  if (!root.IsMap())
+    throw SceneError(source_name + ":1: a scene is a mapping of keys (name:, dp:, fluid:, ...), got " +
+                     (root.IsNull() ? std::string("nothing") : root.IsScalar() ? "the text '" + root.Scalar().substr(0, 40) + "'" : "a list"));
+  refuse_duplicate_keys(root, "", source_name);
+  return root;
 }
 
 // Applies one --set key=value to the document; returns the dotted key it set.
@@ -88,6 +114,7 @@ void read_parameters(const YAML::Node& root, SceneSource& source) {
     const std::string name = entry.first.Scalar();
     const SceneSection section(parameters, "parameters", std::make_shared<const SceneSource>(source));
     source.parameters[name] = section.number(name);
+    if (entry.second.IsScalar()) source.parameter_text[name] = entry.second.Scalar();
   }
 }
 
@@ -501,7 +528,7 @@ std::optional<Shape> wall_penetration_region(const Wall& w, double dp) {
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
                   const std::vector<std::string>& overrides) {
   YAML::Node root = load_yaml(yaml_text, source_name);
-  SceneSource source{source_name, {}, {}};
+  SceneSource source{source_name, {}, {}, {}};
   for (const std::string& o : overrides) source.overridden.insert(apply_override(root, o));
   read_parameters(root, source);
   const auto shared = std::make_shared<const SceneSource>(source);
@@ -511,13 +538,17 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   for (const SceneSection& check : top.sections("checks")) {
     const double value = check.number("positive");
     const std::string message = check.word("message", "");
-    require(value > 0.0, check, "positive", message + " (got " + check.word("positive", "") + " = " + std::to_string(value) + ")");
+    require(value > 0.0, check, "positive", message + ", got " + std::to_string(value));
     check.finish();
   }
 
   Scene scene;
   scene.source = source_name;
   scene.name = top.word("name", "unnamed");
+  // The name is the default output folder, out/NAME: a plain name, never a path.
+  require(!scene.name.empty() && scene.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                                     std::string::npos && scene.name != "." && scene.name != "..",
+          top, "name", "must be a plain name (letters, digits, '_', '-', '.'), not a path: it names the output folder out/NAME");
   scene.description = top.word("description", "");
 
   scene.dp = top.number("dp");

@@ -1,7 +1,9 @@
 #include "sph/scene/scene_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "sph/scene/expression.hpp"
 
@@ -41,7 +43,46 @@ std::string SceneSection::where(const std::string& key) const {
 }
 
 void SceneSection::fail(const std::string& key, const std::string& what) const {
-  throw SceneError(where(key) + ": " + what);
+  throw SceneError(where(key) + ": " + what + derivation(key));
+}
+
+namespace {
+
+// The parameters `text` names, each with its value, and those a derived one names in turn:
+// ", L = -1 (--set), resolution = 40".
+void name_parameters(const std::string& text, const SceneSource& source, std::set<std::string>& seen, std::string& out) {
+  for (std::size_t k = 0; k < text.size();) {
+    if (!std::isalpha(static_cast<unsigned char>(text[k])) && text[k] != '_') {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) ++end;
+    const std::string name = text.substr(k, end - k);
+    k = end;
+    const auto value = source.parameters.find(name);
+    if (value == source.parameters.end() || !seen.insert(name).second) continue;
+    char number[32];
+    std::snprintf(number, sizeof number, "%.6g", value->second);
+    const auto definition = source.parameter_text.find(name);
+    const bool derived = definition != source.parameter_text.end() && definition->second != number;
+    out += ", " + name + (derived ? " = " + definition->second : "") + " = " + number +
+           (source.overridden.count("parameters." + name) ? " (--set)" : "");
+    if (derived) name_parameters(definition->second, source, seen, out);
+  }
+}
+
+}  // namespace
+
+std::string SceneSection::derivation(const std::string& key) const {
+  // A value computed from parameters: say from which, so that "--set L=-1" is named, not only
+  // the dp it made negative.
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || !value.IsScalar()) return "";
+  std::set<std::string> seen;
+  std::string names;
+  name_parameters(value.Scalar(), *source_, seen, names);
+  return names.empty() ? "" : " (from " + value.Scalar() + names + ")";
 }
 
 bool SceneSection::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }

@@ -22,6 +22,7 @@ namespace sph {
 struct SceneSource {
   std::string name;                                      // file name, for messages
   ParameterTable parameters;  // the names expressions may use
+  std::map<std::string, std::string> parameter_text;      // as written, for messages
   std::set<std::string> overridden;                       // dotted keys set by --set
 };
 
@@ -64,6 +65,7 @@ class SceneSection {
 
  private:
   YAML::Node child(const std::string& key) const;
+  std::string derivation(const std::string& key) const;  // " (dp = W/resolution, with W = 0.24, ...)"
   double scalar_number(const YAML::Node& node, const std::string& key) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
