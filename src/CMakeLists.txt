@@ -23,6 +23,7 @@ add_library(sph2d
   sph/scene/scene_reader.cpp
   sph/scene/scene_parser.cpp
   sph/scene/scene_builder.cpp
+  sph/scene/size_estimate.cpp
   sph/scene/builtin_scenes.cpp
   sph/diagnostics/flow_diagnostics.cpp
   sph/diagnostics/enclosed_voids.cpp
@@ -38,6 +39,7 @@ add_library(sph2d
   sph/runner/diagnostics_plot.cpp
   sph/runner/probe_series.cpp
   sph/runner/picture_series.cpp
+  sph/runner/check.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp

@@ -1,7 +1,8 @@
 // sph: the command line of sph2d. Thin by design: it reads the command line and the scene, hands
 // them to run_scene(), and reports. All physics lives in src/.
 //
-//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--quiet]
+//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--quiet]
+//   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB]
 //   sph scenes
 //   sph init SCENE > my_case.yaml
 //   sph compare RUN_DIR... [--picture pressure_t0.400.png --out side_by_side.png]
@@ -19,8 +20,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
+#include "sph/runner/check.hpp"
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/runner/split_error_map.hpp"
@@ -36,19 +39,23 @@ void request_stop(int signal) {
   stop_requested = true;
 }
 
+std::filesystem::path output_dir(const std::filesystem::path& out, const sph::Scene& scene) {
+  return out.empty() ? std::filesystem::path("out") / scene.name : out;
+}
+
 int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
-        bool quiet) {
+        double disk_budget, bool quiet) {
   const sph::SceneText text = sph::load_scene_text(scene_name);
   const sph::Scene scene = sph::parse_scene(text.yaml, text.source, sets);
   if (threads > 0) omp_set_num_threads(threads);
-  const std::filesystem::path dir = out.empty() ? std::filesystem::path("out") / scene.name : out;
+  const std::filesystem::path dir = output_dir(out, scene);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
   if (!quiet)
     std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), text.source.c_str(), dir.c_str(),
                  omp_get_max_threads());
-  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested});
+  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested, disk_budget});
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
                result.interrupted ? "interrupted" : !result.diagnosis.empty() ? "UNSTABLE" : result.stable ? "done" : "done, flagged",
@@ -95,6 +102,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::vector<std::string> sets;
   bool quiet = false;
+  double disk_budget_gb = std::numeric_limits<double>::infinity();
   // More threads than cores only slow a run: every parallel region's barrier waits for a thread
   // that has lost its core.
   const CLI::Validator thread_count(
@@ -112,7 +120,16 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", out, "output directory (default: out/<scene name>)");
   run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(thread_count);
   run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
+  run_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB] (default: the free space)")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", quiet, "no progress line");
+
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "validate a scene without running it: particle counts, memory, first dt, steps, output size");
+  check_cmd->add_option("scene", scene, "scene file or built-in scene name")->required();
+  check_cmd->add_option("--set", sets, "override a scene key, as for run");
+  check_cmd->add_option("--out", out, "the output directory the run would use (for the free space)");
+  check_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB]")->check(CLI::PositiveNumber);
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the built-in scenes");
   std::string init_scene;
@@ -152,7 +169,13 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run_cmd) return run(scene, out, threads, sets, quiet);
+    if (*run_cmd) return run(scene, out, threads, sets, disk_budget_gb * 1e9, quiet);
+    if (*check_cmd) {
+      const sph::SceneText text = sph::load_scene_text(scene);
+      const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
+      std::fputs(sph::check_scene(parsed, output_dir(out, parsed), disk_budget_gb * 1e9).c_str(), stdout);
+      return 0;
+    }
     if (*scenes_cmd) {
       for (const sph::BuiltinScene& s : sph::builtin_scenes())
         std::printf("%-16s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
@@ -202,7 +225,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sph study: %zu ran, %zu finished before, %zu failed%s; %s/study.csv%s\n", o.ran, o.skipped,
                    o.failed, o.interrupted ? ", interrupted (the same command continues it)" : "", study.out.c_str(),
                    o.plotted ? ", error_vs_runtime.png" : " (no plot: no validation numbers, or gnuplot missing)");
-      return o.interrupted ? 130 : 0;
+      return o.interrupted ? 128 + (stop_signal.load() ? stop_signal.load() : SIGINT) : 0;
     }
     if (*init_cmd) {
       const auto s = sph::find_builtin_scene(init_scene);

@@ -11,6 +11,7 @@
 #include "sph/io/gif_movie.hpp"
 #include "sph/io/particle_image.hpp"
 #include "sph/runner/report.hpp"
+#include "sph/scene/size_estimate.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/scene/builtin_scenes.hpp"
 
@@ -117,8 +118,8 @@ TEST(RunOutput, MovieFramesAndPicturesOfSeveralFields) {
   try {
     run_scene(bad, {dir / "bad", true, false, nullptr});
     ADD_FAILURE() << "a field the store does not have was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("picture_field: no field 'vorticity'"), std::string::npos) << e.what();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'picture_field': no field 'vorticity'"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "diagnostics.csv"));
   std::filesystem::remove_all(dir);
@@ -139,6 +140,35 @@ TEST(RunOutput, InterruptedRunWritesItsPlotsAndMovie) {
     for (const char* plot : {"diagnostics.png", "probes.png"}) EXPECT_TRUE(std::filesystem::is_regular_file(dir / plot)) << plot;
   }
   std::filesystem::remove_all(dir);
+}
+
+// The estimate that refuses a run too big for the machine before a particle is made: close to
+// the built counts, and naming the key behind the size.
+TEST(RunEstimate, CountsAndRefusals) {
+  const std::string yaml(find_builtin_scene("dam_break")->yaml);
+  const Scene scene = parse_scene(yaml, "dam_break");
+  const RunEstimate e = estimate_run(scene);
+  BuiltScene built = build_scene(scene);
+  EXPECT_NEAR(e.fluid_particles, static_cast<double>(built.particles.count(ParticleKind::fluid)), 1e-6);  // 3200 exactly
+  EXPECT_NEAR(e.wall_particles / static_cast<double>(built.particles.count(ParticleKind::wall)), 1.0, 0.02);
+  EXPECT_EQ(e.frames, 101);
+  EXPECT_NEAR(e.neighbours, 21.2, 0.1);  // pi (2 x 1.3)^2: the Wendland kernel's reach
+  RunEstimate huge = e;  // 2e8 particles, as --set resolution=1e4 asks for
+  huge.fluid_particles *= 62500;
+  huge.memory_bytes *= 62500;
+  EXPECT_THROW(refuse_if_too_big(huge, 24e9, 1e12), SceneError);
+  EXPECT_THROW(refuse_if_too_big(e, 24e9, 1e6), SceneError);  // 53 MB of output, 1 MB allowed
+  EXPECT_NO_THROW(refuse_if_too_big(e, 24e9, 1e9));
+  // The parser refuses it at once (before its checks fill the regions), naming the key and the
+  // parameter behind it; so does every command that reads the scene. (2e10 particles: 25 TB.)
+  try {
+    parse_scene(yaml, "dam_break", {"resolution=1e5"});
+    ADD_FAILURE() << "2e10 particles accepted";
+  } catch (const SceneError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("'dp': the run would need about 2.52e+04 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("resolution = 1e5 = 100000 (--set)"), std::string::npos) << what;
+  }
 }
 
 // The hand-written example of docs/scenes.md, read from its file as `sph run` reads it.

@@ -308,6 +308,10 @@ TEST(SceneErrors, ImpossibleValues) {
   expect_refused(minimal, "'gamma'", {"gamma=9"});
   expect_refused(minimal, "'cfl'", {"cfl=2"});
   expect_refused(minimal, "'background_pressure': must be >= 0", {"background_pressure=-1"});
+  // Issue 13: sizes that passed gigabytes before the first step, now stated ranges.
+  expect_refused(minimal, "'output_interval': at most a million output times", {"output_interval=1e-300"});
+  expect_refused(minimal, "'walls.0.layers': must be 1 to 20", {"walls.0.layers=10000"});
+  expect_refused(minimal, "'h_over_dp': must be 0.5 to 4", {"h_over_dp=1e6"});
 }
 
 // Issue 13: a key given twice was accepted and its first value used.
@@ -317,6 +321,26 @@ TEST(SceneErrors, DuplicateKeysAreRefused) {
                  "'walls.0.layers' is given twice");
   expect_refused("parameters: {L: 1, L: 2}\n" + minimal, "'parameters.L' is given twice");
   EXPECT_EQ(refusal(minimal), "");
+}
+
+// Issue 13: a non-finite initial field was found at step 0 and named a particle id.
+TEST(SceneErrors, NonFiniteInitialFieldsNameTheirKey) {
+  auto built_message = [](const std::string& yaml) -> std::string {
+    try {
+      build_scene(parse_scene(yaml, "case.yaml"));
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string velocity = replace(minimal, "  - rectangle: [0, 0, 0.2, 0.1]\n", "  - rectangle: [0, 0, 0.2, 0.1]\n    velocity: [sqrt(x - 0.1), 0]\n");
+  EXPECT_NE(built_message(velocity).find("'fluid.0.velocity' is "), std::string::npos) << built_message(velocity);
+  EXPECT_NE(built_message(velocity).find("nan at (0.005, 0.005): every initial value must be finite"), std::string::npos);
+  const std::string pressure = replace(minimal, "  - rectangle: [0, 0, 0.2, 0.1]\n", "  - rectangle: [0, 0, 0.2, 0.1]\n    pressure: -1e9\n");
+  EXPECT_NE(built_message(pressure).find("'fluid.0.pressure' is"), std::string::npos) << built_message(pressure);  // below -B
+  const std::string wall = minimal + "  - plate: [0.3, 0.05, 0.33, 0.15]\n    velocity: [1/t, 0]\n";
+  EXPECT_NE(built_message(wall).find("'walls.1.velocity' is inf at t = 0"), std::string::npos) << built_message(wall);
+  EXPECT_EQ(built_message(minimal), "");
 }
 
 // Issue 4's bad input: refused with a message naming the region.

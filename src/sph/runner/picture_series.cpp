@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 
 namespace sph {
 
@@ -54,7 +53,7 @@ PictureSeries::PictureSeries(const Scene& scene, const ParticleStore& store, con
     if (std::find(known.begin(), known.end(), field) == known.end()) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("picture_field: no field '" + field + "' to picture (choose " + list + ")");
+      throw SceneError("'picture_field': no field '" + field + "' to picture (choose " + list + ")");
     }
     fields_.push_back(o);
     name_ += (name_.empty() ? "" : "-") + field;

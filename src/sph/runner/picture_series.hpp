@@ -21,7 +21,7 @@ namespace sph {
 
 class PictureSeries {
  public:
-  // Writes nothing with `out_dir` null. Throws std::invalid_argument naming picture_field when a
+  // Writes nothing with `out_dir` null. Throws SceneError naming picture_field when a
   // field is not in the store (before the run, not at the first picture).
   PictureSeries(const Scene& scene, const ParticleStore& store, const std::filesystem::path* out_dir);
   void picture(const ParticleStore& store, double t);      // a picture time

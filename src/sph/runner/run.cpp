@@ -20,6 +20,7 @@
 #include "sph/runner/diagnostics_plot.hpp"
 #include "sph/runner/picture_series.hpp"
 #include "sph/runner/probe_series.hpp"
+#include "sph/scene/size_estimate.hpp"
 
 namespace sph {
 
@@ -124,6 +125,9 @@ void print_progress(const Solver& solver, const Scene& scene, std::size_t partic
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
+  refuse_if_too_big(estimate_run(scene), available_memory_bytes(),
+                    options.write_files ? std::min(options.disk_budget, available_disk_bytes(options.out_dir))
+                                        : std::numeric_limits<double>::infinity());
   BuiltScene built = build_scene(scene);
   ParticleStore& store = built.particles;
   const std::size_t fluid_count = store.count(ParticleKind::fluid), wall_count = store.count(ParticleKind::wall);

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "sph/scene/scene.hpp"
@@ -24,6 +25,8 @@ struct RunOptions {
   bool progress = true;     // the progress line on the terminal
   // Set from a signal handler to stop the run cleanly between steps.
   const std::atomic<bool>* stop_requested = nullptr;
+  // The most the output may take [bytes] (besides the free space, which always limits it).
+  double disk_budget = std::numeric_limits<double>::infinity();
 };
 
 struct RunResult {

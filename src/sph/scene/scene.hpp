@@ -109,6 +109,7 @@ struct Scene {
   std::string description;
   std::string source;      // file path or built-in name
   double dp = 0.0;         // particle spacing [m]
+  std::string dp_origin;   // " (from L/resolution, L = 0.1, resolution = 40)" where dp is derived
   double h_over_dp = 0.0;  // smoothing length in units of dp, in the kernel's own convention
   SolverOptions solver;
   std::vector<FluidRegion> fluids;

@@ -1,7 +1,9 @@
 // build_scene: Scene -> particles (and the solver options that refer to them).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "sph/scene/scene.hpp"
 
@@ -19,6 +21,19 @@ std::vector<Point> wall_points(const Wall& w, double dp) {
   if (const auto* tank = std::get_if<TankWalls>(&w.shape)) return tank_walls(tank->interior, dp, w.layers, tank->closed_top);
   if (const auto* seg = std::get_if<SegmentWall>(&w.shape)) return segment_wall(seg->a, seg->b, dp, w.layers);
   return rectangle_solid(std::get<Plate>(w.shape).solid, dp);
+}
+
+// A field of the scene that is not finite at a particle is refused before the run, naming the key
+// (not, at step 0, a particle id).
+double finite(double value, const std::string& owner, const char* key, const std::string& where) {
+  if (std::isfinite(value)) return value;
+  throw SceneError("'" + owner + "." + key + "' is " + std::to_string(value) + " " + where + ": every initial value must be finite");
+}
+
+std::string at(Point p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "at (%.6g, %.6g)", p.x, p.y);
+  return text;
 }
 
 }  // namespace
@@ -58,10 +73,12 @@ BuiltScene build_scene(const Scene& scene) {
     for (const Point& p : fill_region(f, dp)) {
       double pressure = 0.0;
       if (f.pressure == InitialPressure::hydrostatic) pressure = hydrostatic(p, f.surface_y);
-      if (f.pressure == InitialPressure::field) pressure = (*f.pressure_field)({p.x, p.y});
+      if (f.pressure == InitialPressure::field) pressure = finite((*f.pressure_field)({p.x, p.y}), f.name, "pressure", at(p));
       pressure += o.eos.background;  // the scene's pressures are relative to the background
-      particles.push_back(Particle{p.x, p.y, f.vx({p.x, p.y}), f.vy({p.x, p.y}), o.eos.density(pressure), pressure, mass,
-                                   h, ParticleKind::fluid, 0});
+      const double rho = finite(o.eos.density(pressure), f.name, "pressure", at(p));  // below the EOS's -B: no density
+      particles.push_back(Particle{p.x, p.y, finite(f.vx({p.x, p.y}), f.name, "velocity", at(p)),
+                                   finite(f.vy({p.x, p.y}), f.name, "velocity", at(p)), rho, pressure, mass, h,
+                                   ParticleKind::fluid, 0});
     }
   }
 
@@ -78,9 +95,10 @@ BuiltScene build_scene(const Scene& scene) {
   };
   for (const Wall& w : scene.walls) {
     const std::uint64_t first_id = particles.size();
+    const double vx = w.velocity ? finite(w.velocity->first({0.0}), w.name, "velocity", "at t = 0") : 0.0;
+    const double vy = w.velocity ? finite(w.velocity->second({0.0}), w.name, "velocity", "at t = 0") : 0.0;
     for (const Point& p : wall_points(w, dp)) {
       const double pressure = initial_pressure(p);
-      const double vx = w.velocity ? w.velocity->first({0.0}) : 0.0, vy = w.velocity ? w.velocity->second({0.0}) : 0.0;
       particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.density(pressure), pressure, wall_mass, h, ParticleKind::wall, 0});
     }
     if (w.velocity) {

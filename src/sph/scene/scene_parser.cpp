@@ -8,6 +8,7 @@
 
 #include "sph/scene/scene.hpp"
 #include "sph/scene/scene_reader.hpp"
+#include "sph/scene/size_estimate.hpp"
 
 namespace sph {
 
@@ -218,7 +219,8 @@ Wall read_wall(const SceneSection& w, double dp) {
     wall.shape = Plate{plate};
   }
   wall.layers = w.integer("layers", 3);
-  require(wall.layers >= 1, w, "layers", "a wall needs at least one layer of particles");
+  require(wall.layers >= 1 && wall.layers <= 20, w, "layers",
+          "must be 1 to 20 (a wall needs one layer of particles; the kernel reaches at most 4 spacings)");
   if (w.has("velocity")) wall.velocity = w.expression_pair("velocity", {"t"}, "0");
   w.finish();
   return wall;
@@ -552,6 +554,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   scene.description = top.word("description", "");
 
   scene.dp = top.number("dp");
+  scene.dp_origin = top.derivation("dp");
   require(scene.dp > 0.0, top, "dp", "particle spacing must be > 0, got " + std::to_string(scene.dp));
 
   // Kernel and smoothing length: h = 1.3 dp by default ("auto"), for every kernel (the compact
@@ -563,7 +566,8 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   o.kernel = make_kernel(kernel, x_s);
   const bool auto_h = top.has("h_over_dp") && top.word("h_over_dp", "") == "auto";
   scene.h_over_dp = auto_h || !top.has("h_over_dp") ? 1.3 : top.number("h_over_dp");
-  require(scene.h_over_dp > 0.0, top, "h_over_dp", "must be > 0");
+  require(scene.h_over_dp >= 0.5 && scene.h_over_dp <= 4.0, top, "h_over_dp",
+          "must be 0.5 to 4 (h = 1 - 2 dp is usual; beyond 4 a particle has hundreds of neighbours)");
 
   o.integrator = parse_integrator(top.choice("integrator", {"verlet", "leapfrog"}, "verlet"));
   o.density = parse_density_form(top.choice("density", {"continuity", "summation"}, "continuity"));
@@ -612,6 +616,9 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   read_stability_criteria(top, scene);
   scene.output.interval = top.number("output_interval", 0.01);
   require(scene.output.interval > 0.0, top, "output_interval", "must be > 0");
+  require(scene.end_time / scene.output.interval <= 1e6, top, "output_interval",
+          "at most a million output times (a row, a frame and the stability measures each), got end_time / output_interval = " +
+              std::to_string(scene.end_time / scene.output.interval));
   scene.output.vtk = top.choice("vtk", {"on", "off"}, "on") == "on";
   // Pictures after end_time are never reached (a shortened run with --set end_time) and dropped.
   for (double t : top.number_list("pictures")) {
@@ -648,6 +655,8 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
     r.finish();
     scene.outlets.push_back(outlet);
   }
+  // Before anything is filled with particles: a scene too big for this machine stops here.
+  refuse_if_too_big(estimate_run(scene), available_memory_bytes(), std::numeric_limits<double>::infinity());
   check_plates_and_outlets(top, scene);
 
   // Regions: each must hold particles, none may overlap another, sit inside a wall, or leave a tank.

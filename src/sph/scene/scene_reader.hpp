@@ -61,11 +61,12 @@ class SceneSection {
   // "file:line: 'path.key'" for messages about a key of this section.
   std::string where(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // " (from W/resolution, W = 0.24, resolution = 240)" for a value derived from parameters; "".
+  std::string derivation(const std::string& key) const;
   const std::string& path() const { return path_; }
 
  private:
   YAML::Node child(const std::string& key) const;
-  std::string derivation(const std::string& key) const;  // " (dp = W/resolution, with W = 0.24, ...)"
   double scalar_number(const YAML::Node& node, const std::string& key) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 

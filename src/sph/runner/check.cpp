@@ -1,0 +1,48 @@
+#include "sph/runner/check.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "sph/scene/size_estimate.hpp"
+#include "sph/solver/solver.hpp"
+#include "sph/time/time_step.hpp"
+
+namespace sph {
+
+namespace {
+
+std::string line(const char* format, auto... values) {
+  char text[400];
+  std::snprintf(text, sizeof text, format, values...);
+  return text;
+}
+
+}  // namespace
+
+std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir, double disk_budget) {
+  const RunEstimate e = estimate_run(scene);
+  const double memory = available_memory_bytes(), disk = std::min(disk_budget, available_disk_bytes(out_dir));
+  refuse_if_too_big(e, memory, disk);
+
+  BuiltScene built = build_scene(scene);
+  const ParticleStore& store = built.particles;
+  const std::size_t fluid = store.count(ParticleKind::fluid), walls = store.count(ParticleKind::wall),
+                    layer = store.count(ParticleKind::outlet);
+  Solver solver(built.particles, built.solver);  // evaluates the initial state: the first step's limits
+  const TimeStepChoice first = choose_time_step(store, built.solver.time_step, built.solver.eos);
+
+  std::string report = "sph check: " + scene.name + " (" + scene.source + ") is valid\n";
+  report += line("  particles: %zu fluid, %zu wall, %zu outflow layer (estimated from the scene: %.0f, %.0f, %.0f)%s\n", fluid,
+                 walls, layer, e.fluid_particles, e.wall_particles, e.outlet_particles,
+                 e.split_daughters > 0 ? line("; splitting may add up to %.0f", e.split_daughters).c_str() : "");
+  report += line("  memory:    about %.3g MB (%.0f neighbours a particle; %.3g GB available)\n", e.memory_bytes / 1e6,
+                 e.neighbours, memory / 1e9);
+  report += line("  first dt:  %.3g s (%s limit): %.3g steps to end_time = %g s if it held\n", first.dt,
+                 std::string(to_string(first.limit)).c_str(), scene.end_time / first.dt, scene.end_time);
+  report += line("  output:    %.0f output times (every %g s), about %.3g MB (VTK %s, %zu pictures, movie %s); %.3g GB free for %s\n",
+                 e.frames, scene.output.interval, e.disk_bytes / 1e6, scene.output.vtk ? "on" : "off",
+                 scene.output.picture_times.size(), scene.output.movie ? "on" : "off", disk / 1e9, out_dir.c_str());
+  return report;
+}
+
+}  // namespace sph
