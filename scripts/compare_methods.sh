@@ -31,7 +31,7 @@ for name in "${names[@]}"; do
   sets=()
   for s in ${methods[$name]} "$@"; do sets+=(--set "$s"); done
   echo "== $name ${methods[$name]}"
-  "$sph" run "$scene" --quiet --out "$out/$name" --set vtk=off "${sets[@]}" || true
+  "$sph" run "$scene" --quiet --overwrite --out "$out/$name" --set vtk=off "${sets[@]}" || true
 done
 runs=()
 for name in "${names[@]}"; do runs+=("$out/$name"); done

@@ -17,7 +17,7 @@ run() {
   shift
   if [ -f "$out/$name/summary.json" ]; then echo "$name: done before, kept"; return; fi
   echo "== $name"
-  "$sph" run dam_break_paper --quiet --out "$out/$name" --set vtk=off --set end_time=0.3 "$@" || true
+  "$sph" run dam_break_paper --quiet --overwrite --out "$out/$name" --set vtk=off --set end_time=0.3 "$@" || true
 }
 extra=()
 for s in "$@"; do extra+=(--set "$s"); done

@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)" --target sph
-build/apps/sph/sph run dam_break --out out/dam_break --set movie=on "$@"
+build/apps/sph/sph run dam_break --out out/dam_break --overwrite --set movie=on "$@"
 echo "Look at, in out/dam_break/: movie.gif, pictures.png, front.png and height.png (against the experiment),"
 echo "diagnostics.png (conservation and stability); particles.pvd opens in ParaView."

@@ -37,7 +37,7 @@ runs=(
   "poiseuille_20 poiseuille --set resolution=20"
   "poiseuille_40 poiseuille --set resolution=40"
 )
-printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift; [ -f '"$out"'/$name/summary.json ] && exit 0; '"$sph"' run "$@" --threads 1 --quiet --out '"$out"'/$name > '"$out"'/$name.log 2>&1 || true; echo "done: $name"'
+printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift; grep -qs "\"status\" : \"\(done\|stopped\)\"" '"$out"'/$name/summary.json && exit 0; '"$sph"' run "$@" --threads 1 --quiet --overwrite --out '"$out"'/$name > '"$out"'/$name.log 2>&1 || true; echo "done: $name"'
 
 (
   cd "$out"

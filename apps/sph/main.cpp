@@ -1,7 +1,7 @@
 // sph: the command line of sph2d. Thin by design: it reads the command line and the scene, hands
 // them to run_scene(), and reports. All physics lives in src/.
 //
-//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--quiet]
+//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--overwrite] [--quiet]
 //   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB]
 //   sph scenes
 //   sph init SCENE > my_case.yaml
@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "sph/runner/check.hpp"
+#include "sph/runner/output_folder.hpp"
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
 #include "sph/runner/split_error_map.hpp"
@@ -44,7 +45,7 @@ std::filesystem::path output_dir(const std::filesystem::path& out, const sph::Sc
 }
 
 int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
-        double disk_budget, bool quiet) {
+        double disk_budget, bool overwrite, bool quiet) {
   const sph::SceneText text = sph::load_scene_text(scene_name);
   const sph::Scene scene = sph::parse_scene(text.yaml, text.source, sets);
   if (threads > 0) omp_set_num_threads(threads);
@@ -55,10 +56,11 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
   if (!quiet)
     std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), text.source.c_str(), dir.c_str(),
                  omp_get_max_threads());
-  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested, disk_budget});
+  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested, disk_budget, overwrite});
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
-               result.interrupted ? "interrupted" : !result.diagnosis.empty() ? "UNSTABLE" : result.stable ? "done" : "done, flagged",
+               result.interrupted ? "interrupted" : result.output_failed ? "OUTPUT FAILED" : !result.diagnosis.empty() ? "UNSTABLE"
+                                  : result.stable ? "done" : "done, flagged",
                static_cast<unsigned long long>(s["fluid_particles"].asUInt64()),
                static_cast<unsigned long long>(s["wall_particles"].asUInt64()),
                static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
@@ -88,6 +90,7 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
   // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
   // Interrupted: 128 + the signal, as a shell reports it (130 for Ctrl-C, 143 for SIGTERM).
   if (result.interrupted) return 128 + (stop_signal.load() ? stop_signal.load() : SIGINT);
+  if (result.output_failed) return 1;
   return result.diagnosis.empty() ? 0 : 3;
 }
 
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool overwrite = false;
   double disk_budget_gb = std::numeric_limits<double>::infinity();
   // More threads than cores only slow a run: every parallel region's barrier waits for a thread
   // that has lost its core.
@@ -122,6 +126,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
   run_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB] (default: the free space)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--overwrite", overwrite, "replace an earlier run's output in --out (refused otherwise)");
   run_cmd->add_flag("--quiet", quiet, "no progress line");
 
   CLI::App* check_cmd = app.add_subcommand(
@@ -169,7 +174,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run_cmd) return run(scene, out, threads, sets, disk_budget_gb * 1e9, quiet);
+    if (*run_cmd) return run(scene, out, threads, sets, disk_budget_gb * 1e9, overwrite, quiet);
     if (*check_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
@@ -235,6 +240,9 @@ int main(int argc, char** argv) {
     }
   } catch (const sph::SceneError& e) {
     std::fprintf(stderr, "sph: scene error: %s\n", e.what());
+    return 2;
+  } catch (const sph::OutputFolderError& e) {
+    std::fprintf(stderr, "sph: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph: error: %s\n", e.what());

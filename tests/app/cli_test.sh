@@ -52,5 +52,46 @@ fi
 "$sph" compare "$work/term" >"$work/table.md" 2>&1
 grep -q "interrupted at t = " "$work/table.md" || { echo "FAIL: sph compare does not say the run was interrupted" >&2; cat "$work/table.md" >&2; failures=$((failures + 1)); }
 
+# start_long DIR: a run that goes on until stopped, in the background ($long_pid), once it writes.
+start_long() {
+  "$sph" run dam_break "${small[@]}" --set end_time=100 --out "$1" 2>"$1.stderr" &
+  long_pid=$!
+  for _ in $(seq 100); do [ -s "$1/diagnostics.csv" ] && break; sleep 0.1; done
+}
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+# A reused folder: refused without --overwrite; with it, the earlier run's files are gone.
+"$sph" run dam_break "${small[@]}" --set end_time=0.01 --set "pictures=[0.01]" --out "$work/reused" 2>/dev/null
+expect 2 "holds an earlier run's output" "$sph" run dam_break "${small[@]}" --set end_time=0.01 --out "$work/reused"
+touch "$work/reused/my_notes.txt"
+expect 0 "" "$sph" run dam_break "${small[@]}" --set end_time=0.02 --set "pictures=[0.02]" --out "$work/reused" --overwrite
+[ -e "$work/reused/pressure_t0.010.png" ] && fail "--overwrite kept the earlier run's picture"
+[ -e "$work/reused/pressure_t0.020.png" ] && [ -e "$work/reused/my_notes.txt" ] || fail "--overwrite lost the new picture or a file not of a run"
+
+# A folder another run holds is refused.
+start_long "$work/held"
+expect 2 "is in use by another run (process $long_pid)" "$sph" run dam_break "${small[@]}" --out "$work/held" --overwrite
+kill -TERM "$long_pid"; wait "$long_pid"
+
+# The folder removed under a running run: it stops (exit 1) and says so, not "done".
+start_long "$work/removed"
+rm -rf "$work/removed"
+wait "$long_pid"
+rc=$?
+[ "$rc" -eq 1 ] || fail "a run whose folder was removed exited $rc (expected 1)"
+grep -q "was removed or replaced during the run" "$work/removed/summary.json" 2>/dev/null || fail "no diagnosis after the folder was removed"
+
+# A write that fails (the disk full: diagnostics.csv made a link to /dev/full) stops the run with
+# its reason in summary.json, exit 1.
+mkdir -p "$work/full" && ln -s /dev/full "$work/full/diagnostics.csv"
+expect 1 "No space left on device" "$sph" run dam_break "${small[@]}" --set end_time=0.01 --out "$work/full"
+grep -q "No space left on device" "$work/full/summary.json" || fail "no diagnosis in summary.json after a failed write"
+
+# SIGKILL: the summary left says the run never finished.
+start_long "$work/killed"
+kill -KILL "$long_pid"; wait "$long_pid" 2>/dev/null
+grep -q '"status" : "running"' "$work/killed/summary.json" || fail "a killed run's summary.json does not say it never finished"
+"$sph" compare "$work/killed" 2>&1 | grep -q "no summary: running, or killed" || fail "sph compare does not say the run was killed"
+
 [ "$failures" -eq 0 ] && echo "cli_test: all passed"
 exit "$failures"

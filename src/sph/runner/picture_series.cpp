@@ -113,8 +113,9 @@ void PictureSeries::movie_frame(const ParticleStore& store, double t) {
   movie_->add(render(store, movie_fields_, t, movie_width, nullptr));
 }
 
-void PictureSeries::finish(Json::Value& summary) {
+void PictureSeries::finish(Json::Value& summary, bool write_files) {
   summary["pictures"] = list_;
+  if (!write_files) return;  // an unfinished movie is closed by its destructor
   if (pictures_.size() > 1) io::write_png(dir_ / "pictures.png", io::tile(pictures_, fields_.size() == 1 ? sheet_columns : 1));
   if (!movie_) return;
   movie_->finish();

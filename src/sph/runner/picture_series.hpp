@@ -26,8 +26,8 @@ class PictureSeries {
   PictureSeries(const Scene& scene, const ParticleStore& store, const std::filesystem::path* out_dir);
   void picture(const ParticleStore& store, double t);      // a picture time
   void movie_frame(const ParticleStore& store, double t);  // an output time
-  // The sheet and the movie; summary.json's `pictures` (and `movie`, when one was made).
-  void finish(Json::Value& summary);
+  // summary.json's `pictures`; with `write_files`, the sheet and the movie (and its `movie` entry).
+  void finish(Json::Value& summary, bool write_files = true);
 
  private:
   io::RgbImage render(const ParticleStore& store, std::vector<io::ParticleImageOptions> fields, double t, int width,

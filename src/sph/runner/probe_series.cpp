@@ -25,7 +25,7 @@ void ProbeSeries::record(const ParticleStore& store, double t) {
   if (csv_) csv_->write_row(last_);
 }
 
-Json::Value ProbeSeries::finish() const {
+Json::Value ProbeSeries::finish(bool plot) const {
   Json::Value list(Json::arrayValue);
   for (std::size_t k = 0; k < scene_.probes.size(); ++k) {
     Json::Value p;
@@ -34,7 +34,7 @@ Json::Value ProbeSeries::finish() const {
     if (k + 1 < last_.size() && std::isfinite(last_[k + 1])) p["last"] = last_[k + 1];
     list.append(p);
   }
-  if (!csv_) return list;
+  if (!csv_ || !plot) return list;
   // A panel per quantity, every probe of it a line.
   std::map<std::string, std::vector<std::string>> by_quantity;
   for (const ProbeSpec& p : scene_.probes) by_quantity[std::string(probe_quantity(p))].push_back(p.name);

@@ -17,8 +17,9 @@ class ProbeSeries {
   // Writes nothing without probes or with `out_dir` null.
   ProbeSeries(const Scene& scene, const std::filesystem::path* out_dir);
   void record(const ParticleStore& store, double t);
-  // The plot (when files are written) and the probes' summary: name, quantity, last value.
-  Json::Value finish() const;
+  // The probes' summary (name, quantity, last value), and the plot when files are written and
+  // `plot` is set.
+  Json::Value finish(bool plot = true) const;
 
  private:
   const Scene& scene_;

@@ -66,9 +66,11 @@ std::string comparison_table(const std::vector<std::filesystem::path>& runs) {
     const std::string name = (run.has_filename() ? run : run.parent_path()).filename().string();  // "runs/a/" too
     table << "| " << name << " | " << s["kernel"].asString() << " | " << s["integrator"].asString()
           << " | " << s["fluid_particles"].asUInt64() << " | "
-          << (s["interrupted"].asBool() ? "interrupted at t = " + number(s["sim_time"], "%.4g") + " s"
-              : s["stable"].asBool()    ? "yes"
-                                        : "no: " + why_unstable(s))
+          << (s["status"].asString() == "running" ? std::string("no summary: running, or killed")
+              : s["interrupted"].asBool()        ? "interrupted at t = " + number(s["sim_time"], "%.4g") + " s"
+              : s["output_failed"].asBool()      ? "output failed: " + s["diagnosis"].asString()
+              : s["stable"].asBool()             ? "yes"
+                                                 : "no: " + why_unstable(s))
           << " | "
           << number(st["max_density_error"], "%.4f") << " | " << number(st["min_pair_distance_over_dp"], "%.3f") << " | "
           << number(st["max_clumped_fraction"], "%.3f") << " | " << number(st["max_void_fraction"], "%.3f") << " | "

@@ -18,6 +18,7 @@
 #include "sph/io/vtk_series_writer.hpp"
 #include "sph/runner/analysis_probe.hpp"
 #include "sph/runner/diagnostics_plot.hpp"
+#include "sph/runner/output_folder.hpp"
 #include "sph/runner/picture_series.hpp"
 #include "sph/runner/probe_series.hpp"
 #include "sph/scene/size_estimate.hpp"
@@ -155,14 +156,34 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                              !(domain.periodic_x && scene.solver.gravity_x != 0.0) &&
                              !(domain.periodic_y && scene.solver.gravity_y != 0.0);
 
-  PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);  // checks its fields first
+  std::optional<OutputFolder> folder;  // locked, cleaned and watched while the run writes into it
+  if (options.write_files) {
+    folder.emplace(options.out_dir, options.overwrite);
+    Json::Value running;  // replaced at the end: after a SIGKILL it says why there is no summary
+    running["scene"] = scene.name;
+    running["status"] = "running";
+    running["diagnosis"] = "no summary: the run is still going, or was killed before its end (diagnostics.csv holds what it reached)";
+    io::write_json(options.out_dir / "summary.json", running);
+  }
+  PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);
   std::unique_ptr<io::VtkSeriesWriter> vtk;
   std::unique_ptr<io::CsvWriter> csv;
-  if (options.write_files) {
-    if (scene.output.vtk) vtk = std::make_unique<io::VtkSeriesWriter>(options.out_dir);
-    csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(probe.get()));
+  std::unique_ptr<ProbeSeries> probe_series;
+  try {
+    if (options.write_files) {
+      if (scene.output.vtk) vtk = std::make_unique<io::VtkSeriesWriter>(options.out_dir);
+      csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(probe.get()));
+    }
+    probe_series = std::make_unique<ProbeSeries>(scene, options.write_files ? &options.out_dir : nullptr);
+  } catch (const std::exception& e) {  // nothing ran: the summary says why, and the caller is told
+    Json::Value failed;
+    failed["scene"] = scene.name;
+    failed["status"] = "output failed";
+    failed["output_failed"] = true;
+    failed["diagnosis"] = std::string("output failed before the first step: ") + e.what();
+    io::write_json(options.out_dir / "summary.json", failed);
+    throw;
   }
-  ProbeSeries probe_series(scene, options.write_files ? &options.out_dir : nullptr);
 
   std::vector<Row> rows;
   std::map<TimeStepLimit, std::size_t> limit_counts;
@@ -177,9 +198,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     Row row{solver.time(), solver.steps(), last_dt, last_limit, measure_flow(store, solver.neighbours(), measures),
             solver.removed_at_outlets() + solver.removed_escaped(), solver.drained_mass(), solver.escaped_mass(),
             probe ? probe->measure(store, solver.time()) : std::vector<double>{}};
-    rows.push_back(row);
+    rows.push_back(row);  // first: the summary below always has a row to read
+    if (folder) folder->check_intact();
     if (csv) csv->write_row(csv_values(row, rows.front()));
-    probe_series.record(store, solver.time());
+    probe_series->record(store, solver.time());
     if (vtk) vtk->write(store, solver.time());
     pictures.movie_frame(store, solver.time());
     const double e0 = energy(rows.front());
@@ -214,10 +236,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     schedule.add_pictures(probe->picture_times());
     return done;
   };
-  std::optional<std::string> analysis_done = record_output();
-  draw_pictures();
+  std::optional<std::string> analysis_done;
   auto stopped_unstable = [&] { return verdict && criteria.stop_when_unstable; };
   try {
+    analysis_done = record_output();
+    draw_pictures();
     if (stopped_unstable()) result.diagnosis = "unstable at the start: " + verdict->describe();
     if (analysis_done) result.ended_by = *analysis_done;
     while (!stopped_unstable() && !analysis_done && !schedule.reached_end(solver.time())) {
@@ -251,7 +274,14 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   } catch (const SimulationError& e) {
     result.stable = false;
     result.diagnosis = e.what();
-    record();  // the state that failed the check, for a look in ParaView
+    try {
+      record();  // the state that failed the check, for a look in ParaView
+    } catch (const std::exception& output) {
+      result.diagnosis += std::string("; its output failed too: ") + output.what();
+    }
+  } catch (const std::exception& e) {  // an output that could not be written: the disk full, the folder gone
+    result.output_failed = true;
+    result.diagnosis = std::string("output failed: ") + e.what();
   }
   const double wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (options.progress) {
@@ -283,7 +313,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   for (const auto& [limit, count] : limit_counts) s["dt_limits"][std::string(to_string(limit))] = static_cast<Json::UInt64>(count);
   s["stable"] = result.stable;
   s["interrupted"] = result.interrupted;
-  s["diagnosis"] = result.diagnosis;
   s["ended_by"] = result.ended_by;
 
   // Stability measures over the whole run (the Fig. 3 comparison): each one's worst output time.
@@ -347,23 +376,33 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["removed_at_outlets"] = static_cast<Json::UInt64>(solver.removed_at_outlets());
   s["removed_escaped"] = static_cast<Json::UInt64>(solver.removed_escaped());
 
-  if (probe && rows.size() > 1) {
-    std::vector<double> times;
-    std::vector<std::vector<double>> values;
-    for (const Row& r : rows) {
-      times.push_back(r.t);
-      values.push_back(r.probe);
+  // The analysis and the files drawn at the end (none after an output failed: the folder is gone or
+  // the disk full); a failure is stated in the summary, written last.
+  const bool write_files = options.write_files && !result.output_failed;
+  try {
+    if (write_files) folder->check_intact();
+    if (probe && rows.size() > 1) {
+      std::vector<double> times;
+      std::vector<std::vector<double>> values;
+      for (const Row& r : rows) {
+        times.push_back(r.t);
+        values.push_back(r.probe);
+      }
+      s["validation"] = probe->summarise(times, values, write_files ? &options.out_dir : nullptr);
+      if (write_files && !probe->draws_own_plots() && write_analysis_plot(options.out_dir, probe->columns()))
+        s["analysis_plot"] = "analysis.png";
     }
-    s["validation"] = probe->summarise(times, values, options.write_files ? &options.out_dir : nullptr);
-    if (options.write_files && !probe->draws_own_plots() && write_analysis_plot(options.out_dir, probe->columns()))
-      s["analysis_plot"] = "analysis.png";
+    if (!scene.probes.empty()) s["probes"] = probe_series->finish(write_files);
+    pictures.finish(s, write_files);
+    if (write_files) s["diagnostics_plot"] = write_diagnostics_plot(options.out_dir, criteria) ? "diagnostics.png" : "";
+  } catch (const std::exception& e) {
+    result.output_failed = true;
+    result.diagnosis += (result.diagnosis.empty() ? "" : "; ") + std::string("output failed: ") + e.what();
   }
-  if (!scene.probes.empty()) s["probes"] = probe_series.finish();
-  pictures.finish(s);
-  if (options.write_files) {
-    s["diagnostics_plot"] = write_diagnostics_plot(options.out_dir, criteria) ? "diagnostics.png" : "";
-    io::write_json(options.out_dir / "summary.json", s);
-  }
+  s["diagnosis"] = result.diagnosis;
+  s["output_failed"] = result.output_failed;
+  s["status"] = result.interrupted ? "interrupted" : result.output_failed ? "output failed" : !result.diagnosis.empty() ? "stopped" : "done";
+  if (options.write_files) io::write_json(options.out_dir / "summary.json", s);  // recreates a removed folder to say so
   return result;
 }
 

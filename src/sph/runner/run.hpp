@@ -27,11 +27,14 @@ struct RunOptions {
   const std::atomic<bool>* stop_requested = nullptr;
   // The most the output may take [bytes] (besides the free space, which always limits it).
   double disk_budget = std::numeric_limits<double>::infinity();
+  // A folder holding an earlier run's output is refused unless this is set; then it is cleaned.
+  bool overwrite = false;
 };
 
 struct RunResult {
   bool stable = true;
   bool interrupted = false;
+  bool output_failed = false;  // a file could not be written (the diagnosis says which)
   std::string diagnosis;  // why the run stopped early, failing; empty when it reached end_time
   std::string ended_by;   // why it ended before end_time having shown what its analysis asks for
   Json::Value summary;    // what summary.json holds

@@ -351,7 +351,7 @@ StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_request
         record.summary = read_summary(dir);
       } catch (const std::exception&) {
       }
-      if (!record.summary.isNull() && !record.summary["interrupted"].asBool()) {
+      if (!record.summary.isNull() && !record.summary["interrupted"].asBool() && record.summary["status"].asString() != "running") {
         ++outcome.skipped;
         records.push_back(std::move(record));
         continue;
