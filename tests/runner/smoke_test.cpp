@@ -142,6 +142,31 @@ TEST(RunOutput, InterruptedRunWritesItsPlotsAndMovie) {
   std::filesystem::remove_all(dir);
 }
 
+// scene_as_run.yaml, the scene with its overrides and defaults written in, reproduces the run
+// bitwise: the same diagnostics.csv, byte for byte (issue 13).
+TEST(RunOutput, SceneAsRunReproducesTheRun) {
+  for (const auto& [name, sets] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"dam_break", {"resolution=10", "end_time=0.03", "vtk=off", "kernel=cubic"}},
+           {"tank_drain", {"resolution=80", "end_time=0.02", "vtk=off", "shifting=on"}}}) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sph2d_as_run_" + name);
+    std::filesystem::remove_all(dir);
+    run_scene(parse_scene(std::string(find_builtin_scene(name)->yaml), name, sets), {dir / "first", true, false, nullptr});
+    auto read = [](const std::filesystem::path& file) {
+      std::ifstream in(file, std::ios::binary);
+      return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string as_run = read(dir / "first" / "scene_as_run.yaml");
+    ASSERT_NE(as_run.find("smoothing_length:"), std::string::npos) << as_run;  // a default, written in
+    run_scene(parse_scene(as_run, "scene_as_run.yaml"), {dir / "again", true, false, nullptr});
+    const std::string first = read(dir / "first" / "diagnostics.csv"), again = read(dir / "again" / "diagnostics.csv");
+    EXPECT_GT(first.size(), 500u);
+    EXPECT_EQ(first, again) << name;
+    const std::string twice = read(dir / "again" / "scene_as_run.yaml");
+    EXPECT_EQ(twice.substr(twice.find('\n')), as_run.substr(as_run.find('\n')));  // a fixed point (below its comment)
+    std::filesystem::remove_all(dir);
+  }
+}
+
 // The estimate that refuses a run too big for the machine before a particle is made: close to
 // the built counts, and naming the key behind the size.
 TEST(RunEstimate, CountsAndRefusals) {

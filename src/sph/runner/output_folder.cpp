@@ -22,7 +22,7 @@ constexpr const char* lock_name = ".sph_run.lock";
 // A run's own files: what `sph run` writes, and nothing a user might keep beside them.
 const std::regex& output_pattern() {
   static const std::regex pattern(
-      R"((particles(_\d+\.vtp|\.pvd)|(diagnostics|probes|analysis)\.(csv|gp|png)|summary\.json|dam_break\.gp|)"
+      R"((particles(_\d+\.vtp|\.pvd)|(diagnostics|probes|analysis)\.(csv|gp|png)|summary\.json|scene_as_run\.yaml|dam_break\.gp|)"
       R"(front\.png|height\.png|dam_break_validation\.csv|martin_moyce_(front|height)\.csv|movie\.gif(\.part)?|)"
       R"(pictures\.png|[A-Za-z0-9_+-]+_t\d+\.\d{3}\.png)(\.tmp)?)");
   return pattern;

@@ -14,6 +14,7 @@
 #include "sph/diagnostics/flow_diagnostics.hpp"
 #include "sph/diagnostics/stability_criteria.hpp"
 #include "sph/io/csv_writer.hpp"
+#include "sph/io/file_output.hpp"
 #include "sph/io/json_output.hpp"
 #include "sph/io/vtk_series_writer.hpp"
 #include "sph/runner/analysis_probe.hpp"
@@ -164,6 +165,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     running["status"] = "running";
     running["diagnosis"] = "no summary: the run is still going, or was killed before its end (diagnostics.csv holds what it reached)";
     io::write_json(options.out_dir / "summary.json", running);
+    io::write_file_atomic(options.out_dir / "scene_as_run.yaml", scene.effective_yaml);
   }
   PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);
   std::unique_ptr<io::VtkSeriesWriter> vtk;

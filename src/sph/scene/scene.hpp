@@ -120,6 +120,8 @@ struct Scene {
   Analysis analysis;
   StabilityCriteria stability;
   std::vector<ProbeSpec> probes;  // written to probes.csv at every output time
+  // The scene as run (defaults written in, overrides applied): scene_as_run.yaml in the output.
+  std::string effective_yaml;
 };
 
 // The solid a segment or plate wall occupies (its layers of particles); none for a tank, which is

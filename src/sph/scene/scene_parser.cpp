@@ -530,8 +530,9 @@ std::optional<Shape> wall_penetration_region(const Wall& w, double dp) {
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
                   const std::vector<std::string>& overrides) {
   YAML::Node root = load_yaml(yaml_text, source_name);
-  SceneSource source{source_name, {}, {}, {}};
+  SceneSource source{source_name, {}, {}, {}, {}};
   for (const std::string& o : overrides) source.overridden.insert(apply_override(root, o));
+  source.effective = YAML::Clone(root);
   read_parameters(root, source);
   const auto shared = std::make_shared<const SceneSource>(source);
   const SceneSection top(root, "", shared);
@@ -745,6 +746,10 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   for (const SceneSection& p : top.sections("probes")) scene.probes.push_back(read_probe(p, scene));
   scene.analysis = read_analysis(top, scene);
   top.finish();
+  YAML::Emitter as_run;
+  as_run << YAML::Comment("The scene as run: " + source_name + " with its --set overrides and every default written in") << YAML::Newline
+         << shared->effective;
+  scene.effective_yaml = std::string(as_run.c_str()) + "\n";
   return scene;
 }
 

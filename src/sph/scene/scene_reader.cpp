@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +11,14 @@
 namespace sph {
 
 namespace {
+// The shortest text that reads back to exactly `value`, for the defaults written into the
+// effective scene.
+std::string shortest(double value) {
+  char text[32];
+  const auto [end, error] = std::to_chars(text, text + sizeof text, value);
+  return error == std::errc() ? std::string(text, end) : std::to_string(value);
+}
+
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Map: return "a mapping";
@@ -112,8 +121,33 @@ double SceneSection::number(const std::string& key) const {
   return scalar_number(child(key), key);
 }
 
+void SceneSection::record_default(const std::string& key, const YAML::Node& value) const {
+  // Walk the effective document to this section, making the mappings that are missing there (a
+  // section left out, or a method switched `on` that now gets its keys).
+  YAML::Node at = source_->effective;
+  std::string full = key_path(key);
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = full.find('.', start);
+    const std::string part = full.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (dot == std::string::npos) {
+      at[part] = value;
+      return;
+    }
+    if (at.IsSequence()) {
+      at.reset(at[static_cast<std::size_t>(std::stoul(part))]);
+    } else {
+      if (!at[part].IsMap() && !at[part].IsSequence()) at[part] = YAML::Node(YAML::NodeType::Map);
+      at.reset(at[part]);
+    }
+    start = dot + 1;
+  }
+}
+
 double SceneSection::number(const std::string& key, double fallback) const {
-  return has(key) ? scalar_number(child(key), key) : (read_.insert(key), fallback);
+  if (has(key)) return scalar_number(child(key), key);
+  read_.insert(key);
+  record_default(key, YAML::Node(shortest(fallback)));
+  return fallback;
 }
 
 int SceneSection::integer(const std::string& key, int fallback) const {
@@ -125,6 +159,7 @@ int SceneSection::integer(const std::string& key, int fallback) const {
 std::string SceneSection::word(const std::string& key, const std::string& fallback) const {
   if (!has(key)) {
     read_.insert(key);
+    if (!fallback.empty()) record_default(key, YAML::Node(fallback));
     return fallback;
   }
   const YAML::Node node = child(key);
@@ -135,6 +170,10 @@ std::string SceneSection::word(const std::string& key, const std::string& fallba
 std::vector<std::string> SceneSection::words(const std::string& key, const std::vector<std::string>& fallback) const {
   if (!has(key)) {
     read_.insert(key);
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string& w : fallback) list.push_back(w);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    record_default(key, list);
     return fallback;
   }
   const YAML::Node node = child(key);
@@ -183,6 +222,7 @@ Expression SceneSection::expression(const std::string& key, const std::vector<st
                                     const std::string& fallback) const {
   const YAML::Node node = child(key);
   if (node.IsDefined() && !node.IsNull() && !node.IsScalar()) fail(key, "expected an expression, got " + describe(node));
+  if ((!node.IsDefined() || node.IsNull()) && !fallback.empty()) record_default(key, YAML::Node(fallback));
   try {
     return Expression(node.IsDefined() && !node.IsNull() ? node.Scalar() : fallback, source_->parameters, variables);
   } catch (const ExpressionError& e) {
@@ -196,6 +236,11 @@ std::pair<Expression, Expression> SceneSection::expression_pair(const std::strin
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) {
     Expression e(fallback, source_->parameters, variables);
+    YAML::Node pair(YAML::NodeType::Sequence);
+    pair.push_back(fallback);
+    pair.push_back(fallback);
+    pair.SetStyle(YAML::EmitterStyle::Flow);
+    record_default(key, pair);
     return {e, e};
   }
   if (!node.IsSequence() || node.size() != 2 || !node[0].IsScalar() || !node[1].IsScalar())
@@ -227,7 +272,11 @@ SceneSection SceneSection::section(const std::string& key) const {
 
 std::optional<SceneSection> SceneSection::switchable_section(const std::string& key) const {
   const YAML::Node node = child(key);
-  if (!node.IsDefined() || node.IsNull() || (node.IsScalar() && node.Scalar() == "off")) return std::nullopt;
+  if (!node.IsDefined() || node.IsNull()) {
+    record_default(key, YAML::Node("off"));
+    return std::nullopt;
+  }
+  if (node.IsScalar() && node.Scalar() == "off") return std::nullopt;
   if (node.IsScalar() && node.Scalar() == "on") return SceneSection(YAML::Node(YAML::NodeType::Map), key_path(key), source_);
   if (!node.IsMap()) fail(key, "expected on, off or a mapping of the method's keys, got " + describe(node));
   return SceneSection(node, key_path(key), source_);

@@ -23,6 +23,9 @@ struct SceneSource {
   std::string name;                                      // file name, for messages
   ParameterTable parameters;  // the names expressions may use
   std::map<std::string, std::string> parameter_text;      // as written, for messages
+  // The document as run: the overrides applied and every default a read fell back on written in
+  // (Scene::effective_yaml; `sph run` of it reproduces the run).
+  mutable YAML::Node effective;
   std::set<std::string> overridden;                       // dotted keys set by --set
 };
 
@@ -67,6 +70,7 @@ class SceneSection {
 
  private:
   YAML::Node child(const std::string& key) const;
+  void record_default(const std::string& key, const YAML::Node& value) const;
   double scalar_number(const YAML::Node& node, const std::string& key) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
