@@ -10,7 +10,7 @@ namespace sph {
 namespace {
 
 constexpr int picture_width = 900;   // pixels, for each field
-constexpr int movie_width = 480;     // small enough to mail: the default dam break's movie is ~1 MB
+constexpr int movie_width = 480;     // small enough to mail: the default dam break's movie is 1.5 MB
 constexpr double movie_frame_delay = 0.1;  // [s]: the default dam break's 100 outputs in 10 s
 constexpr int sheet_columns = 3;
 
