@@ -15,6 +15,7 @@ packages=(
   libgtest-dev                 # unit tests
   libbenchmark-dev             # benchmarks
   gnuplot-nox                  # the plots every run draws (diagnostics.png, front.png, ...)
+  clang libclang-rt-14-dev     # the fuzzers (scripts/fuzz.sh: libFuzzer, AddressSanitizer)
 )
 
 missing=()

@@ -23,6 +23,8 @@ expect() {
 
 small=(--set resolution=10 --set vtk=off --quiet)
 
+printf 'a\0b\xff: 1\n' >"$work/binary.yaml"
+expect 2 "got the text 'a\xef" "$sph" run "$work/binary.yaml" --out "$work/o0"  # yaml-cpp decodes it; we print bytes as \xHH
 echo "hello" >"$work/scalar.yaml"
 expect 2 "a scene is a mapping of keys" "$sph" run "$work/scalar.yaml" --out "$work/o1"
 printf 'name: /tmp/elsewhere\ndp: 0.01\nc0: 10\nfluid:\n  - rectangle: [0, 0, 0.1, 0.1]\n' >"$work/path_name.yaml"

@@ -277,6 +277,8 @@ TEST(Scene, OutletRemovesAndCountsFluid) {
 TEST(SceneErrors, SyntaxErrorNamesTheLine) {
   expect_refused("dp: 0.01\nc0: [20\nfluid: x\n", "case.yaml:");
   expect_refused("dp: 0.01\nc0: [20\nfluid: x\n", "YAML syntax error");
+  // Issue 13: an unclosed '[' was reported only where yaml-cpp gave up; the line that opened it too.
+  expect_refused("dp: 0.01\nc0: [20\nfluid: x\n", "(the '[' on line 2 is not closed)");
 }
 
 TEST(SceneErrors, UnknownKeyNamesKeyAndLine) {

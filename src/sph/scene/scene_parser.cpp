@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "sph/scene/scene.hpp"
 #include "sph/scene/scene_reader.hpp"
@@ -33,17 +34,62 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, cons
   }
 }
 
+// yaml-cpp reports an unclosed '[' or '{' where it gave up looking for the close, often lines
+// later: name the line that opened it (the last bracket still open there, outside quotes and
+// comments).
+std::string unclosed_bracket(const std::string& text, int error_line) {
+  std::vector<std::pair<char, int>> open;
+  int line = 1;
+  char quote = 0;
+  for (std::size_t k = 0; k < text.size() && line <= error_line; ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line;
+      quote = 0;
+    } else if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      while (k + 1 < text.size() && text[k + 1] != '\n') ++k;
+    } else if (c == '[' || c == '{') {
+      open.emplace_back(c, line);
+    } else if ((c == ']' || c == '}') && !open.empty()) {
+      open.pop_back();
+    }
+  }
+  if (open.empty()) return "";
+  return std::string(" (the '") + open.back().first + "' on line " + std::to_string(open.back().second) + " is not closed)";
+}
+
+// Text from the file, for a message: bytes that are not printable ASCII as \xHH (binary garbage
+// must not garble the terminal).
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& source_name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw SceneError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": YAML syntax error: " + e.msg);
+                     ": YAML syntax error: " + printable(e.msg) + unclosed_bracket(text, e.mark.line + 1));
   }
   if (!root.IsMap())
     throw SceneError(source_name + ":1: a scene is a mapping of keys (name:, dp:, fluid:, ...), got " +
-                     (root.IsNull() ? std::string("nothing") : root.IsScalar() ? "the text '" + root.Scalar().substr(0, 40) + "'" : "a list"));
+                     (root.IsNull() ? std::string("nothing") : root.IsScalar() ? "the text '" + printable(root.Scalar().substr(0, 40)) + "'" : "a list"));
   refuse_duplicate_keys(root, "", source_name);
   return root;
 }

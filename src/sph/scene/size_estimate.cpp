@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -95,14 +96,17 @@ RunEstimate estimate_run(const Scene& scene) {
 }
 
 double available_memory_bytes() {
+  // SPH_MEMORY_BUDGET_GB: less than the machine has (a shared machine; the fuzzers).
+  double budget = std::numeric_limits<double>::infinity();
+  if (const char* gb = std::getenv("SPH_MEMORY_BUDGET_GB"); gb && std::strtod(gb, nullptr) > 0) budget = std::strtod(gb, nullptr) * 1e9;
   std::ifstream meminfo("/proc/meminfo");
   std::string key;
   double kilobytes = 0;
   while (meminfo >> key >> kilobytes) {
-    if (key == "MemAvailable:") return kilobytes * 1024.0;
+    if (key == "MemAvailable:") return std::min(budget, kilobytes * 1024.0);
     meminfo.ignore(256, '\n');
   }
-  return std::numeric_limits<double>::infinity();  // unknown: no refusal on memory
+  return budget;  // the machine's unknown
 }
 
 double available_disk_bytes(const std::filesystem::path& dir) {

@@ -30,7 +30,8 @@ struct RunEstimate {
 
 RunEstimate estimate_run(const Scene& scene);
 
-// The memory this machine has free now (MemAvailable) and the space free where `dir` will be.
+// The memory this machine has free now (MemAvailable, or less: the environment variable
+// SPH_MEMORY_BUDGET_GB) and the space free where `dir` will be.
 double available_memory_bytes();
 double available_disk_bytes(const std::filesystem::path& dir);
 
