@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release, warnings on) and runs the default test suite.
+# Installs what is missing, builds (Release, warnings on) and runs the default test suite, then
+# fuzzes the scene reader for a minute.
 # The long validation runs are left out here; scripts/validate.sh runs them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -7,3 +8,5 @@ scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
 ctest --test-dir build --output-on-failure -j "$(nproc)" -LE validation
+# Hardening: the scene parser and the expression compiler fuzzed (libFuzzer, ASan, UBSan) for 30 s each.
+scripts/fuzz.sh 30

@@ -347,15 +347,14 @@ StepReport Solver::step(double max_dt) {
 void Solver::move_walls(double t0, double t1) {
   ParticleStore& s = store_;
   for (const WallMotion& motion : options_.wall_motions) {
-    const auto [ux, uy] = motion.velocity(0.5 * (t0 + t1));
-    const auto [vx, vy] = motion.velocity(t1);
+    const std::array<double, 2> mid = motion.velocity(0.5 * (t0 + t1)), end = motion.velocity(t1);
     const double dt = t1 - t0;
     parallel_for_particles(s.size(), [&](std::size_t i) {
       if (s.id[i] < motion.first_id || s.id[i] >= motion.end_id) return;
-      s.x[i] += dt * ux;
-      s.y[i] += dt * uy;
-      s.vx[i] = vx;
-      s.vy[i] = vy;
+      s.x[i] += dt * mid[0];
+      s.y[i] += dt * mid[1];
+      s.vx[i] = end[0];
+      s.vy[i] = end[1];
     });
   }
 }
@@ -384,15 +383,14 @@ void Solver::move_outflow_layers(double t0, double t1) {
       if (in_layer(i)) mass += s.m[i];
     const double filled = mass / (options_.eos.rho0 * r.width() * r.height());
     const double speed_up = 1.0 / std::clamp(filled, min_outflow_layer_fill, 1.0);
-    const auto [ux, uy] = outlet.velocity_at(0.5 * (t0 + t1));
-    const auto [vx, vy] = outlet.velocity_at(t1);
+    const std::array<double, 2> mid = outlet.velocity_at(0.5 * (t0 + t1)), end = outlet.velocity_at(t1);
     const double dt = t1 - t0;
     parallel_for_particles(s.size(), [&](std::size_t i) {
       if (!in_layer(i)) return;
-      s.x[i] += dt * speed_up * ux;
-      s.y[i] += dt * speed_up * uy;
-      s.vx[i] = speed_up * vx;
-      s.vy[i] = speed_up * vy;
+      s.x[i] += dt * speed_up * mid[0];
+      s.y[i] += dt * speed_up * mid[1];
+      s.vx[i] = speed_up * end[0];
+      s.vy[i] = speed_up * end[1];
     });
   }
 }
