@@ -121,7 +121,7 @@ TEST(RunOutput, MovieFramesAndPicturesOfSeveralFields) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("'picture_field': no field 'vorticity'"), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "diagnostics.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));  // refused before anything is written
   std::filesystem::remove_all(dir);
 }
 

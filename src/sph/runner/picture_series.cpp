@@ -58,10 +58,8 @@ PictureSeries::PictureSeries(const Scene& scene, const ParticleStore& store, con
     fields_.push_back(o);
     name_ += (name_.empty() ? "" : "-") + field;
   }
-  if (!out_dir) return;
-  dir_ = *out_dir;
-  if (!scene.output.movie) return;
-  movie_ = std::make_unique<io::GifMovie>(dir_ / "movie.gif", movie_frame_delay);
+  if (out_dir) dir_ = *out_dir;
+  wants_movie_ = out_dir && scene.output.movie;
   movie_fields_ = fields_;
   movie_range_set_.assign(fields_.size(), false);
 }
@@ -96,7 +94,8 @@ void PictureSeries::picture(const ParticleStore& store, double t) {
 }
 
 void PictureSeries::movie_frame(const ParticleStore& store, double t) {
-  if (!movie_) return;
+  if (!wants_movie_) return;
+  if (!movie_) movie_ = std::make_unique<io::GifMovie>(dir_ / "movie.gif", movie_frame_delay);  // at the first frame
   for (std::size_t k = 0; k < fields_.size(); ++k) {
     const io::ParticleImageOptions& picture = fields_[k];
     if (!std::isnan(picture.range_min) && !std::isnan(picture.range_max)) continue;  // picture_range: fixed

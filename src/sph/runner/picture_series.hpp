@@ -21,8 +21,9 @@ namespace sph {
 
 class PictureSeries {
  public:
-  // Writes nothing with `out_dir` null. Throws SceneError naming picture_field when a
-  // field is not in the store (before the run, not at the first picture).
+  // Writes nothing with `out_dir` null, and nothing before the first picture or frame. Throws
+  // SceneError naming picture_field when a field is not in the store (before the run, not at
+  // the first picture).
   PictureSeries(const Scene& scene, const ParticleStore& store, const std::filesystem::path* out_dir);
   void picture(const ParticleStore& store, double t);      // a picture time
   void movie_frame(const ParticleStore& store, double t);  // an output time
@@ -40,6 +41,7 @@ class PictureSeries {
   std::filesystem::path dir_;
   std::vector<io::RgbImage> pictures_;
   Json::Value list_{Json::arrayValue};
+  bool wants_movie_ = false;
   std::unique_ptr<io::GifMovie> movie_;
 };
 

@@ -157,6 +157,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                              !(domain.periodic_x && scene.solver.gravity_x != 0.0) &&
                              !(domain.periodic_y && scene.solver.gravity_y != 0.0);
 
+  PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);  // checks its fields
   std::optional<OutputFolder> folder;  // locked, cleaned and watched while the run writes into it
   if (options.write_files) {
     folder.emplace(options.out_dir, options.overwrite);
@@ -167,7 +168,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     io::write_json(options.out_dir / "summary.json", running);
     io::write_file_atomic(options.out_dir / "scene_as_run.yaml", scene.effective_yaml);
   }
-  PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);
   std::unique_ptr<io::VtkSeriesWriter> vtk;
   std::unique_ptr<io::CsvWriter> csv;
   std::unique_ptr<ProbeSeries> probe_series;
