@@ -228,10 +228,11 @@ PictureLayout picture_layout(const ParticleImageOptions& o) {
   return l;
 }
 
-RgbImage render_particles(const ParticleStore& store, const ParticleImageOptions& o) {
+RgbImage render_particles(const ParticleStore& store, const ParticleImageOptions& o, ColourRange* range_used) {
   const PictureLayout layout = picture_layout(o);
   const std::vector<double> values = field_values(store, o);
   const ColourRange range = range_of(store, values, o);
+  if (range_used) *range_used = range;
   const double scale = o.width / (o.box.x1 - o.box.x0);  // pixels per metre, both axes
   const int plot_rows = layout.plot_rows, plot_top = layout.title_rows;
   RgbImage image = blank(o.width, layout.height);

@@ -95,7 +95,8 @@ PictureLayout picture_layout(const ParticleImageOptions& options);
 
 // Rasterises the particles; walls first, then outlet, then fluid on top. Throws
 // std::invalid_argument for an unknown field, an empty box or a width < 1.
-RgbImage render_particles(const ParticleStore& store, const ParticleImageOptions& options);
+// `range`, when given, gets the colour range used (as colour_range() would give it).
+RgbImage render_particles(const ParticleStore& store, const ParticleImageOptions& options, ColourRange* range = nullptr);
 
 // Lays images left to right with `gap` background pixels between them, tops aligned (a shorter
 // image is padded with background below). For comparison figures.

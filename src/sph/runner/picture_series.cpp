@@ -70,9 +70,9 @@ io::RgbImage PictureSeries::render(const ParticleStore& store, std::vector<io::P
   for (io::ParticleImageOptions& o : fields) {
     o.width = width;
     o.time = t;
-    images.push_back(io::render_particles(store, o));
+    io::ColourRange r{};
+    images.push_back(io::render_particles(store, o, &r));
     if (!ranges) continue;
-    const io::ColourRange r = io::colour_range(store, o);
     Json::Value& range = (*ranges)[o.field];
     range["colour_min"] = r.min;
     range["colour_max"] = r.max;

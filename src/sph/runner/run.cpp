@@ -158,14 +158,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                              !(domain.periodic_y && scene.solver.gravity_y != 0.0);
 
   PictureSeries pictures(scene, store, options.write_files ? &options.out_dir : nullptr);  // checks its fields
+  // A summary that says only how the run stands, until the full one replaces it at the end.
+  auto write_status = [&](const char* status, const std::string& diagnosis) {
+    Json::Value summary;
+    summary["scene"] = scene.name;
+    summary["status"] = status;
+    summary["output_failed"] = std::string(status) == "output failed";
+    summary["diagnosis"] = diagnosis;
+    io::write_json(options.out_dir / "summary.json", summary);
+  };
   std::optional<OutputFolder> folder;  // locked, cleaned and watched while the run writes into it
   if (options.write_files) {
     folder.emplace(options.out_dir, options.overwrite);
-    Json::Value running;  // replaced at the end: after a SIGKILL it says why there is no summary
-    running["scene"] = scene.name;
-    running["status"] = "running";
-    running["diagnosis"] = "no summary: the run is still going, or was killed before its end (diagnostics.csv holds what it reached)";
-    io::write_json(options.out_dir / "summary.json", running);
+    // After a SIGKILL it says why there is no summary.
+    write_status("running", "no summary: the run is still going, or was killed before its end (diagnostics.csv holds what it reached)");
     io::write_file_atomic(options.out_dir / "scene_as_run.yaml", scene.effective_yaml);
   }
   std::unique_ptr<io::VtkSeriesWriter> vtk;
@@ -178,12 +184,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     }
     probe_series = std::make_unique<ProbeSeries>(scene, options.write_files ? &options.out_dir : nullptr);
   } catch (const std::exception& e) {  // nothing ran: the summary says why, and the caller is told
-    Json::Value failed;
-    failed["scene"] = scene.name;
-    failed["status"] = "output failed";
-    failed["output_failed"] = true;
-    failed["diagnosis"] = std::string("output failed before the first step: ") + e.what();
-    io::write_json(options.out_dir / "summary.json", failed);
+    write_status("output failed", std::string("output failed before the first step: ") + e.what());
     throw;
   }
 
