@@ -49,6 +49,7 @@ add_library(sph2d
   sph/io/text.cpp
   sph/io/gif_movie.cpp
   sph/io/gnuplot.cpp
+  sph/io/archive.cpp
 )
 target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d

@@ -1,7 +1,9 @@
 // sph: the command line of sph2d. Thin by design: it reads the command line and the scene, hands
 // them to run_scene(), and reports. All physics lives in src/.
 //
-//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--overwrite] [--quiet]
+//   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--overwrite]
+//                 [--checkpoint-every T] [--stop-at T] [--quiet]
+//   sph resume DIR [--threads N] [--checkpoint-every T] [--stop-at T] [--quiet]
 //   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB]
 //   sph scenes
 //   sph init SCENE > my_case.yaml
@@ -44,29 +46,38 @@ std::filesystem::path output_dir(const std::filesystem::path& out, const sph::Sc
   return out.empty() ? std::filesystem::path("out") / scene.name : out;
 }
 
-int run(const std::string& scene_name, const std::filesystem::path& out, int threads, const std::vector<std::string>& sets,
-        double disk_budget, bool overwrite, bool quiet) {
-  const sph::SceneText text = sph::load_scene_text(scene_name);
-  const sph::Scene scene = sph::parse_scene(text.yaml, text.source, sets);
-  if (threads > 0) omp_set_num_threads(threads);
-  const std::filesystem::path dir = output_dir(out, scene);
+struct RunFlags {
+  int threads = 0;
+  double disk_budget = std::numeric_limits<double>::infinity();  // [bytes]
+  bool overwrite = false, quiet = false;
+  double checkpoint_every = 0.0, stop_at = std::numeric_limits<double>::infinity();
+};
+
+// Runs (or, with `resume`, continues) the scene into `dir` and reports; returns the exit code.
+int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlags& flags, sph::io::Checkpoint* resume) {
+  if (flags.threads > 0) omp_set_num_threads(flags.threads);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
-  if (!quiet)
-    std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), text.source.c_str(), dir.c_str(),
+  if (!flags.quiet)
+    std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), scene.source.c_str(), dir.c_str(),
                  omp_get_max_threads());
-  const sph::RunResult result = sph::run_scene(scene, {dir, true, !quiet, &stop_requested, disk_budget, overwrite});
+  sph::RunOptions options{dir, true, !flags.quiet, &stop_requested, flags.disk_budget, flags.overwrite};
+  options.checkpoint_every = flags.checkpoint_every;
+  options.stop_at = flags.stop_at;
+  options.resume = resume;
+  const sph::RunResult result = sph::run_scene(scene, options);
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
-               result.interrupted ? "interrupted" : result.output_failed ? "OUTPUT FAILED" : !result.diagnosis.empty() ? "UNSTABLE"
+               result.paused ? "paused" : result.interrupted ? "interrupted" : result.output_failed ? "OUTPUT FAILED" : !result.diagnosis.empty() ? "UNSTABLE"
                                   : result.stable ? "done" : "done, flagged",
                static_cast<unsigned long long>(s["fluid_particles"].asUInt64()),
                static_cast<unsigned long long>(s["wall_particles"].asUInt64()),
                static_cast<unsigned long long>(s["steps"].asUInt64()), s["sim_time"].asDouble(),
                s["wall_seconds"].asDouble(), s["particle_steps_per_second"].asDouble());
   if (!result.ended_by.empty()) std::fprintf(stderr, "sph: ended: %s\n", result.ended_by.c_str());
-  if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
+  if (result.paused) std::fprintf(stderr, "sph: %s\n", result.diagnosis.c_str());
+  else if (!result.diagnosis.empty()) std::fprintf(stderr, "sph: stopped: %s\n", result.diagnosis.c_str());
   else if (s.isMember("instability")) std::fprintf(stderr, "sph: flagged: %s\n", s["instability"]["text"].asCString());
   const Json::Value& v = s["validation"];
   if (v.isMember("front_vs_T") && v["front_vs_T"]["points"].asUInt() == 0) {
@@ -87,8 +98,10 @@ int run(const std::string& scene_name, const std::filesystem::path& out, int thr
                      v[name]["max_over_time"].asDouble());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
+  if (result.interrupted) std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());
   // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
   // Interrupted: 128 + the signal, as a shell reports it (130 for Ctrl-C, 143 for SIGTERM).
+  if (result.paused) return 0;
   if (result.interrupted) return 128 + (stop_signal.load() ? stop_signal.load() : SIGINT);
   if (result.output_failed) return 1;
   return result.diagnosis.empty() ? 0 : 3;
@@ -102,10 +115,8 @@ int main(int argc, char** argv) {
 
   std::string scene;
   std::filesystem::path out;
-  int threads = 0;
   std::vector<std::string> sets;
-  bool quiet = false;
-  bool overwrite = false;
+  RunFlags flags;
   double disk_budget_gb = std::numeric_limits<double>::infinity();
   // More threads than cores only slow a run: every parallel region's barrier waits for a thread
   // that has lost its core.
@@ -122,12 +133,27 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "run a scene (a YAML file or a built-in name)");
   run_cmd->add_option("scene", scene, "scene file or built-in scene name (see: sph scenes)")->required();
   run_cmd->add_option("--out", out, "output directory (default: out/<scene name>)");
-  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(thread_count);
+  run_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
   run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
   run_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB] (default: the free space)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_flag("--overwrite", overwrite, "replace an earlier run's output in --out (refused otherwise)");
-  run_cmd->add_flag("--quiet", quiet, "no progress line");
+  run_cmd->add_flag("--overwrite", flags.overwrite, "replace an earlier run's output in --out (refused otherwise)");
+  run_cmd->add_flag("--quiet", flags.quiet, "no progress line");
+  const auto add_checkpoint_options = [&](CLI::App* cmd) {
+    cmd->add_option("--checkpoint-every", flags.checkpoint_every,
+                    "write checkpoint.bin every T s of simulated time (it is also written when a run is interrupted)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--stop-at", flags.stop_at, "pause at simulated time T with a checkpoint (sph resume continues)")
+        ->check(CLI::NonNegativeNumber);
+  };
+  add_checkpoint_options(run_cmd);
+
+  std::filesystem::path resume_dir;
+  CLI::App* resume_cmd = app.add_subcommand("resume", "continue a run from the checkpoint in its folder");
+  resume_cmd->add_option("dir", resume_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
+  resume_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
+  resume_cmd->add_flag("--quiet", flags.quiet, "no progress line");
+  add_checkpoint_options(resume_cmd);
 
   CLI::App* check_cmd = app.add_subcommand(
       "check", "validate a scene without running it: particle counts, memory, first dt, steps, output size");
@@ -168,13 +194,25 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--sweep", study_sweeps, "key=v1,v2,...: one axis of the study (repeatable)");
   study_cmd->add_option("--set", sets, "override a scene key in every run");
   study_cmd->add_option("--out", out, "the study's folder (default: out/studies/<scene>)");
-  study_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(thread_count);
+  study_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
   study_cmd->add_option("--curve-over", study_curve_over, "the axis each curve of the plot runs over (default: resolution)");
   study_cmd->add_option("--error", study_errors, "a validation number to plot (dotted path; repeatable)");
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run_cmd) return run(scene, out, threads, sets, disk_budget_gb * 1e9, overwrite, quiet);
+    flags.disk_budget = disk_budget_gb * 1e9;
+    if (*run_cmd) {
+      const sph::SceneText text = sph::load_scene_text(scene);
+      const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
+      return run(parsed, output_dir(out, parsed), flags, nullptr);
+    }
+    if (*resume_cmd) {
+      sph::Resumable r = sph::read_checkpoint(resume_dir);
+      const sph::Scene parsed = sph::parse_scene(r.scene_yaml, r.scene_source);
+      if (resume_cmd->count("--checkpoint-every") == 0) flags.checkpoint_every = r.checkpoint_every;
+      if (!flags.quiet) std::fprintf(stderr, "sph: resuming at t = %.6g s\n", r.time);
+      return run(parsed, resume_dir, flags, &r.checkpoint);
+    }
     if (*check_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
@@ -223,7 +261,7 @@ int main(int argc, char** argv) {
       study.sets.insert(study.sets.end(), sets.begin(), sets.end());
       if (!study_errors.empty()) study.errors = study_errors;
       if (!out.empty()) study.out = out;
-      if (threads > 0) omp_set_num_threads(threads);
+      if (flags.threads > 0) omp_set_num_threads(flags.threads);
       std::signal(SIGINT, request_stop);
       std::signal(SIGTERM, request_stop);
       const sph::StudyOutcome o = sph::run_study(study, &stop_requested);
@@ -240,6 +278,9 @@ int main(int argc, char** argv) {
     }
   } catch (const sph::SceneError& e) {
     std::fprintf(stderr, "sph: scene error: %s\n", e.what());
+    return 2;
+  } catch (const sph::io::ArchiveError& e) {
+    std::fprintf(stderr, "sph: cannot resume: %s\n", e.what());
     return 2;
   } catch (const sph::OutputFolderError& e) {
     std::fprintf(stderr, "sph: %s\n", e.what());

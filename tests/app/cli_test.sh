@@ -95,5 +95,23 @@ kill -KILL "$long_pid"; wait "$long_pid" 2>/dev/null
 grep -q '"status" : "running"' "$work/killed/summary.json" || fail "a killed run's summary.json does not say it never finished"
 "$sph" compare "$work/killed" 2>&1 | grep -q "no summary: running, or killed" || fail "sph compare does not say the run was killed"
 
+# SIGKILL at a random moment after the first checkpoint, then sph resume: the run ends as the same
+# run done in one go, its tables, frame list and movie byte for byte.
+ck=(dam_break "${small[@]}" --set vtk=on --set end_time=0.3 --set output_interval=0.005 --set movie=on --threads 1)
+"$sph" run "${ck[@]}" --out "$work/one_go" 2>/dev/null
+"$sph" run "${ck[@]}" --out "$work/kill9" --checkpoint-every 0.01 2>/dev/null &
+pid=$!
+for _ in $(seq 200); do [ -s "$work/kill9/checkpoint.bin" ] && break; sleep 0.05; done
+sleep "0.$((RANDOM % 10))"
+kill -KILL "$pid"; wait "$pid" 2>/dev/null
+"$sph" resume "$work/kill9" >"$work/stdout" 2>&1 || fail "sph resume after SIGKILL failed: $(tail -3 "$work/stdout")"
+echo "cli_test: killed and $(grep -o 'resuming at t = [0-9.e-]* s' "$work/stdout")"
+for f in diagnostics.csv probes.csv particles.pvd movie.gif particles_000030.vtp; do
+  cmp -s "$work/one_go/$f" "$work/kill9/$f" || fail "resumed after SIGKILL: $f differs from the one-go run's"
+done
+expect 2 "reached its end (summary.json: done): nothing to resume" "$sph" resume "$work/one_go"
+mkdir -p "$work/empty"
+expect 2 "cannot read the checkpoint" "$sph" resume "$work/empty"
+
 [ "$failures" -eq 0 ] && echo "cli_test: all passed"
 exit "$failures"

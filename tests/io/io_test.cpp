@@ -1,3 +1,4 @@
+#include "sph/io/archive.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/file_output.hpp"
 #include "sph/io/gif_movie.hpp"
@@ -23,6 +24,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <unordered_map>
 #include <sstream>
 #include <string>
 
@@ -482,6 +487,141 @@ TEST_F(IoTest, GifMovieHoldsOneFramePerAdd) {
   }  // a movie left unfinished (a run that threw) is finished, not lost
   EXPECT_EQ(gif_frame_count(dir_ / "kept.gif"), 1u);
   EXPECT_THROW(gif_frame_count(dir_ / "none.gif"), std::runtime_error);
+}
+
+// A checkpoint's archive gives back every value bit for bit (a NaN's payload and the sign of
+// zero too), and a damaged, truncated or foreign file is refused naming what is wrong.
+TEST_F(IoTest, ArchiveRoundTripsBitwiseAndRefusesDamage) {
+  double nan = std::numeric_limits<double>::quiet_NaN(), neg_zero = -0.0, tiny = 4.9e-324;
+  long double wide = 1.0L / 3.0L;
+  std::string text = "dam_break\n\xff";
+  std::vector<double> values{0.1, -std::numeric_limits<double>::infinity(), 1e308};
+  std::vector<std::string> words{"", "a", "bc"};
+  std::optional<double> none, some = 2.5;
+  std::map<int, std::size_t> counts{{1, 10}, {4, 40}};
+  std::unordered_map<std::uint64_t, std::uint64_t> parents{{7, 70}, {3, 30}, {9, 90}};
+  Checkpoint out;
+  Archive& a = out.part("values");
+  a.section("numbers");
+  a(nan, neg_zero, tiny, wide, text, values, words, none, some, counts, parents);
+  out.part("other").section("empty");
+  const fs::path file = dir_ / "checkpoint.bin";
+  out.write(file);
+
+  Checkpoint in = Checkpoint::read(file);
+  Archive& b = in.part("values");
+  double nan2 = 0, neg_zero2 = 0, tiny2 = 0;
+  long double wide2 = 0;
+  std::string text2;
+  std::vector<double> values2{9.0};
+  std::vector<std::string> words2;
+  std::optional<double> none2 = 1.0, some2;
+  std::map<int, std::size_t> counts2;
+  std::unordered_map<std::uint64_t, std::uint64_t> parents2;
+  b.section("numbers");
+  b(nan2, neg_zero2, tiny2, wide2, text2, values2, words2, none2, some2, counts2, parents2);
+  b.expect_end();
+  EXPECT_EQ(std::memcmp(&nan, &nan2, sizeof nan), 0);
+  EXPECT_TRUE(std::signbit(neg_zero2));
+  EXPECT_EQ(tiny2, tiny);
+  EXPECT_EQ(wide2, wide);
+  EXPECT_EQ(text2, text);
+  EXPECT_EQ(values2, values);
+  EXPECT_EQ(words2, words);
+  EXPECT_FALSE(none2.has_value());
+  EXPECT_EQ(some2, std::optional<double>(2.5));
+  EXPECT_EQ(counts2, counts);
+  EXPECT_EQ(parents2, parents);
+  EXPECT_THROW(in.part("missing"), ArchiveError);
+  Archive& other = in.part("other");
+  try {
+    other.section("something else");
+    ADD_FAILURE() << "a wrong section was read";
+  } catch (const ArchiveError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected the section 'something else', found 'empty'"), std::string::npos) << e.what();
+  }
+  double past_end = 0;
+  EXPECT_THROW(other.value(past_end), ArchiveError);
+
+  const std::string bytes = read_text(file);
+  const auto refused = [&](const std::string& damaged, const char* why) {
+    std::ofstream(dir_ / "bad.bin", std::ios::binary) << damaged;
+    try {
+      Checkpoint::read(dir_ / "bad.bin");
+      ADD_FAILURE() << why << ": accepted";
+    } catch (const ArchiveError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  refused(flipped, "damaged");
+  refused(bytes.substr(0, bytes.size() - 3), "damaged");
+  refused("particles,x,y\n1,2,3\n", "not an sph2d checkpoint");
+  std::string other_version = bytes;
+  other_version[std::string_view("sph2d checkpoint\n").size()] = 9;
+  refused(other_version, "format version 9");
+  EXPECT_THROW(Checkpoint::read(dir_ / "none.bin"), ArchiveError);
+}
+
+// A table continued from a checkpoint keeps what was written before it and drops what came after.
+TEST_F(IoTest, CsvWriterContinuesFromACheckpointedSize) {
+  const fs::path path = dir_ / "t.csv";
+  std::uint64_t at_checkpoint = 0;
+  {
+    CsvWriter w(path, {"t", "x"});
+    w.write_row({0.0, 1.0});
+    at_checkpoint = w.size();
+    w.write_row({0.5, 2.0});  // after the checkpoint: lost with the kill
+  }
+  EXPECT_EQ(at_checkpoint, std::string("t,x\n0,1\n").size());
+  {
+    CsvWriter w(path, {"t", "x"}, at_checkpoint);
+    w.write_row({0.5, 3.0});
+  }
+  EXPECT_EQ(read_text(path), "t,x\n0,1\n0.5,3\n");
+  EXPECT_THROW(CsvWriter(path, {"t", "y"}, at_checkpoint), std::runtime_error);  // other columns
+  EXPECT_THROW(CsvWriter(path, {"t", "x"}, 1000), std::runtime_error);           // shorter than at the checkpoint
+  EXPECT_THROW(CsvWriter(dir_ / "none.csv", {"t"}, 2), std::runtime_error);
+}
+
+// A movie continued from a checkpoint is the movie made in one go, byte for byte, whether it was
+// left unfinished (.part, a killed run) or finished (an interrupted run closed it).
+TEST_F(IoTest, GifMovieContinuesFromACheckpoint) {
+  Ramp r = pressure_ramp();
+  r.options.width = 200;
+  const auto frame = [&](int k) {
+    r.options.time = 0.1 * k;
+    r.options.range_min = -100.0 * k;  // every frame differs
+    r.options.range_max = 1000.0;
+    return render_particles(r.store, r.options);
+  };
+  {
+    GifMovie whole(dir_ / "whole.gif", 0.1);
+    for (int k = 0; k < 5; ++k) whole.add(frame(k));
+  }
+  for (const bool finished : {false, true}) {
+    const fs::path path = dir_ / (finished ? "finished.gif" : "killed.gif");
+    Checkpoint checkpoint;
+    {
+      GifMovie movie(path, 0.1);
+      for (int k = 0; k < 3; ++k) movie.add(frame(k));
+      movie.save(checkpoint.part("movie"));
+      movie.add(frame(9));  // after the checkpoint: dropped
+      if (finished) movie.finish();
+      else movie.add(frame(8));
+    }
+    if (!finished) fs::rename(path, fs::path(path.string() + ".part"));  // as a kill leaves it
+    checkpoint.write(dir_ / "c.bin");
+    Checkpoint resumed = Checkpoint::read(dir_ / "c.bin");
+    {
+      GifMovie movie(path, 0.1, resumed.part("movie"));
+      EXPECT_EQ(movie.frames(), 3u);
+      for (int k = 3; k < 5; ++k) movie.add(frame(k));
+    }
+    EXPECT_EQ(read_text(path), read_text(dir_ / "whole.gif")) << (finished ? "finished" : "killed");
+    EXPECT_EQ(gif_frame_count(path), 5u);
+  }
 }
 
 }  // namespace

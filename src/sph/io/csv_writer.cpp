@@ -3,22 +3,49 @@
 #include "sph/io/file_output.hpp"
 
 #include <cerrno>
+#include <fstream>
 #include <stdexcept>
 
 namespace sph::io {
 
 CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(std::move(columns)) {
+  check_columns();
+  ensure_directory(path_.parent_path());
+  file_.reset(std::fopen(path_.c_str(), "w"));
+  if (!file_) throw_os_error("open for writing", path_, errno);
+  put(header());
+}
+
+CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns, std::uint64_t size)
+    : path_(std::move(path)), columns_(std::move(columns)), size_(size) {
+  check_columns();
+  std::error_code error;
+  const std::uintmax_t on_disk = std::filesystem::file_size(path_, error);
+  if (error) throw std::runtime_error("cannot continue '" + path_.string() + "': " + error.message());
+  if (on_disk < size)
+    throw std::runtime_error("cannot continue '" + path_.string() + "': it holds " + std::to_string(on_disk) +
+                             " bytes, fewer than the " + std::to_string(size) + " written before the checkpoint");
+  std::string first_line;
+  if (std::ifstream in(path_); !std::getline(in, first_line) || first_line + '\n' != header())
+    throw std::runtime_error("cannot continue '" + path_.string() + "': its columns are not this run's");
+  std::filesystem::resize_file(path_, size, error);
+  if (error) throw std::runtime_error("cannot truncate '" + path_.string() + "': " + error.message());
+  file_.reset(std::fopen(path_.c_str(), "a"));
+  if (!file_) throw_os_error("open for appending", path_, errno);
+}
+
+void CsvWriter::check_columns() const {
   if (columns_.empty()) throw std::invalid_argument("CsvWriter: no columns for '" + path_.string() + "'");
   for (const std::string& c : columns_)
     if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos)
       throw std::invalid_argument("CsvWriter: column name '" + c + "' is empty or needs quoting");
-  ensure_directory(path_.parent_path());
-  file_.reset(std::fopen(path_.c_str(), "w"));
-  if (!file_) throw_os_error("open for writing", path_, errno);
+}
+
+std::string CsvWriter::header() const {
   std::string header;
   for (std::size_t k = 0; k < columns_.size(); ++k) header += (k ? "," : "") + columns_[k];
-  put(header + '\n');
+  return header + '\n';
 }
 
 void CsvWriter::write_row(std::span<const double> values) {
@@ -36,6 +63,7 @@ void CsvWriter::write_row(std::span<const double> values) {
 
 void CsvWriter::put(const std::string& text) {
   if (std::fputs(text.c_str(), file_.get()) == EOF || std::fflush(file_.get()) != 0) throw_os_error("write", path_, errno);
+  size_ += text.size();
 }
 
 }  // namespace sph::io

@@ -3,6 +3,7 @@
 #include <gif_lib.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include <system_error>
 #include <vector>
 
+#include "sph/io/archive.hpp"
 #include "sph/io/file_output.hpp"
 
 namespace sph::io {
@@ -45,10 +47,63 @@ GifMovie::GifMovie(std::filesystem::path path, double delay)
     : path_(std::move(path)), partial_(path_.string() + ".part"),
       delay_centiseconds_(std::max(2, static_cast<int>(std::lround(100.0 * delay)))) {
   ensure_directory(path_.parent_path().empty() ? std::filesystem::path(".") : path_.parent_path());
+  open("wb");
+}
+
+GifMovie::GifMovie(std::filesystem::path path, double delay, Archive& resumed)
+    : path_(std::move(path)), partial_(path_.string() + ".part"),
+      delay_centiseconds_(std::max(2, static_cast<int>(std::lround(100.0 * delay)))) {
+  std::uint64_t size = 0;
+  resumed.section("movie");
+  resumed(size, frames_, previous_.width, previous_.height, previous_.rgb);
+  if (frames_ == 0) {
+    open("wb");
+    return;
+  }
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(partial_) && fs::exists(path_)) fs::rename(path_, partial_, ec);  // an interrupted run finished it
+  const std::uintmax_t on_disk = fs::file_size(partial_, ec);
+  if (ec || on_disk < size)
+    throw std::runtime_error("sph::io: cannot continue the movie '" + partial_.string() + "': " +
+                             (ec ? ec.message() : "it is shorter than at the checkpoint"));
+  fs::resize_file(partial_, size, ec);  // the frames after the checkpoint, and a trailer, dropped
+  if (ec) throw std::runtime_error("sph::io: cannot truncate '" + partial_.string() + "': " + ec.message());
+  open("ab");
+  discard_ = true;  // giflib must pass its header again to accept frames; the file has it
+  write_header(previous_.width, previous_.height);
+  discard_ = false;
+}
+
+void GifMovie::open(const char* mode) {
+  file_ = std::fopen(partial_.c_str(), mode);
+  if (!file_) throw_os_error("open", partial_, errno);
   int error = 0;
-  gif_ = EGifOpenFileName(partial_.c_str(), false, &error);
-  if (!gif_) fail("cannot create", error);
+  gif_ = EGifOpen(this, write_bytes, &error);
+  if (!gif_) {
+    std::fclose(file_);
+    file_ = nullptr;
+    fail("cannot create", error);
+  }
   EGifSetGifVersion(gif_, true);
+}
+
+int GifMovie::write_bytes(GifFileType* gif, const unsigned char* bytes, int length) {
+  auto* movie = static_cast<GifMovie*>(gif->UserData);
+  if (movie->discard_) return length;
+  return static_cast<int>(std::fwrite(bytes, 1, static_cast<std::size_t>(length), movie->file_));
+}
+
+void GifMovie::save(Archive& archive) {
+  if (file_ && std::fflush(file_) != 0) throw_os_error("write", partial_, errno);
+  std::uint64_t size = 0;
+  if (file_) {
+    const long at = std::ftell(file_);
+    if (at < 0) throw_os_error("tell the size of", partial_, errno);
+    size = static_cast<std::uint64_t>(at);
+  }
+  archive.section("movie");
+  archive(size, frames_, previous_.width, previous_.height, previous_.rgb);
 }
 
 GifMovie::~GifMovie() {
@@ -74,21 +129,25 @@ std::uint8_t GifMovie::index_of(Rgb c) {
   return nearest_[key] = static_cast<std::uint8_t>(best);
 }
 
+// The screen (the movie's size and palette) and the loop for ever (NETSCAPE2.0 extension).
+void GifMovie::write_header(int width, int height) {
+  std::vector<GifColorType> colours;
+  for (const Rgb& c : palette()) colours.push_back({c[0], c[1], c[2]});
+  ColorMapObject* map = GifMakeMapObject(palette_size, colours.data());
+  const int status = EGifPutScreenDesc(gif_, width, height, 8, 200, map);
+  GifFreeMapObject(map);
+  if (status != GIF_OK) fail("cannot write", gif_->Error);
+  const unsigned char loop[] = {1, 0, 0};
+  if (EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) != GIF_OK ||
+      EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0") != GIF_OK || EGifPutExtensionBlock(gif_, 3, loop) != GIF_OK ||
+      EGifPutExtensionTrailer(gif_) != GIF_OK)
+    fail("cannot write", gif_->Error);
+}
+
 void GifMovie::add(const RgbImage& image) {
   if (!gif_) throw std::logic_error("GifMovie::add after finish()");
   if (frames_ == 0) {
-    std::vector<GifColorType> colours;
-    for (const Rgb& c : palette()) colours.push_back({c[0], c[1], c[2]});
-    ColorMapObject* map = GifMakeMapObject(palette_size, colours.data());
-    const int status = EGifPutScreenDesc(gif_, image.width, image.height, 8, 200, map);
-    GifFreeMapObject(map);
-    if (status != GIF_OK) fail("cannot write", gif_->Error);
-    // Loop for ever (the NETSCAPE2.0 application extension).
-    const unsigned char loop[] = {1, 0, 0};
-    if (EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) != GIF_OK ||
-        EGifPutExtensionBlock(gif_, 11, "NETSCAPE2.0") != GIF_OK || EGifPutExtensionBlock(gif_, 3, loop) != GIF_OK ||
-        EGifPutExtensionTrailer(gif_) != GIF_OK)
-      fail("cannot write", gif_->Error);
+    write_header(image.width, image.height);
     previous_ = RgbImage{image.width, image.height, std::vector<std::uint8_t>(3 * static_cast<std::size_t>(image.width) * image.height, 0)};
   }
   // The frame on the movie's canvas, and the rectangle that changed since the previous one.
@@ -125,9 +184,12 @@ void GifMovie::add(const RgbImage& image) {
 void GifMovie::finish() {
   if (!gif_) return;
   int error = 0;
-  const int status = EGifCloseFile(gif_, &error);
+  const int status = EGifCloseFile(gif_, &error);  // writes the trailer; the file is ours to close
   gif_ = nullptr;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
   if (status != GIF_OK) fail("cannot close", error);
+  if (!closed) throw_os_error("close", partial_, errno);
   std::error_code ec;
   namespace fs = std::filesystem;  // giflib creates the file owner-only; a movie is for sharing
   fs::permissions(partial_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);

@@ -5,6 +5,7 @@
 // which is every colour a particle picture uses (sph/io/particle_image.hpp).
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <unordered_map>
 
@@ -14,10 +15,16 @@ struct GifFileType;
 
 namespace sph::io {
 
+class Archive;
+
 class GifMovie {
  public:
   // `delay` between frames [s]; the movie loops.
   GifMovie(std::filesystem::path path, double delay);
+  // Continues the movie at `path` (its .part, or the finished file of an interrupted run) from
+  // where save() left it: the frames added after are dropped. Throws std::runtime_error when the
+  // file is missing or shorter.
+  GifMovie(std::filesystem::path path, double delay, Archive& resumed);
   ~GifMovie();  // finishes the movie if finish() was not called (what was drawn is kept)
   GifMovie(const GifMovie&) = delete;
   GifMovie& operator=(const GifMovie&) = delete;
@@ -26,15 +33,22 @@ class GifMovie {
   // rectangle that changed since the previous frame is stored.
   void add(const RgbImage& frame);
   std::size_t frames() const { return frames_; }
+  // Flushes the frames so far to the file and saves where they end (a checkpoint's part).
+  void save(Archive& archive);
   // Closes the file and renames it into place (std::runtime_error naming the path on failure).
   void finish();
 
  private:
   std::uint8_t index_of(Rgb colour);
+  void open(const char* mode);
+  void write_header(int width, int height);
+  static int write_bytes(GifFileType* gif, const unsigned char* bytes, int length);
   void fail(const char* what, int error) const;
 
   std::filesystem::path path_, partial_;
   int delay_centiseconds_;
+  std::FILE* file_ = nullptr;  // giflib writes through write_bytes()
+  bool discard_ = false;        // true while a resumed movie's header is written again
   GifFileType* gif_ = nullptr;
   RgbImage previous_;
   std::size_t frames_ = 0;

@@ -1,5 +1,6 @@
 #include "sph/io/vtk_series_writer.hpp"
 
+#include "sph/io/archive.hpp"
 #include "sph/io/field_names.hpp"
 #include "sph/io/file_output.hpp"
 
@@ -134,6 +135,23 @@ std::filesystem::path VtkSeriesWriter::write(const ParticleStore& store, double 
   frames_.push_back({time, name});
   write_pvd();
   return path;
+}
+
+void VtkSeriesWriter::persist(Archive& archive) {
+  archive.section("vtk frames");
+  std::vector<double> times;
+  std::vector<std::string> files;
+  for (const Frame& f : frames_) times.push_back(f.time), files.push_back(f.file);
+  archive(times, files);
+  if (!archive.loading()) return;
+  frames_.clear();
+  for (std::size_t k = 0; k < times.size() && k < files.size(); ++k) frames_.push_back({times[k], files[k]});
+  write_pvd();
+  for (std::size_t k = frames_.size();; ++k) {
+    char file[64];
+    std::snprintf(file, sizeof file, "_%06zu.vtp", k);
+    if (!std::filesystem::remove(directory_ / (base_name_ + file))) break;
+  }
 }
 
 void VtkSeriesWriter::write_pvd() const {

@@ -16,6 +16,8 @@
 
 namespace sph::io {
 
+class Archive;
+
 class VtkSeriesWriter {
  public:
   // Creates `directory` if missing (std::runtime_error naming it and the OS reason if it cannot).
@@ -27,6 +29,9 @@ class VtkSeriesWriter {
   std::filesystem::path write(const ParticleStore& store, double time);
 
   std::size_t frame_count() const { return frames_.size(); }
+  // The frames written so far (a checkpoint's part). Restoring rewrites the .pvd to list them and
+  // removes the frames a run wrote after its checkpoint.
+  void persist(Archive& archive);
   const std::filesystem::path& directory() const { return directory_; }
   std::filesystem::path pvd_path() const { return directory_ / (base_name_ + ".pvd"); }
 

@@ -1,7 +1,9 @@
 #include "sph/particles/particle_store.hpp"
 
 #include <stdexcept>
+#include <string>
 
+#include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -82,6 +84,19 @@ std::size_t ParticleStore::count(ParticleKind k) const {
   std::size_t c = 0;
   for (ParticleKind q : kind) c += q == k;
   return c;
+}
+
+void ParticleStore::persist(io::Archive& archive) {
+  if (archive.loading()) *this = ParticleStore{};  // no field of the store it replaces survives
+  archive.section("particles");
+  archive(enabled_, next_id_);
+  for_each_field([&](std::string_view name, auto& values) {
+    archive.section(name);
+    archive.value(values);
+    if (values.size() != x.size()) throw io::ArchiveError("the checkpoint's field '" + std::string(name) + "' holds " +
+                                                           std::to_string(values.size()) + " values for " +
+                                                           std::to_string(x.size()) + " particles");
+  });
 }
 
 }  // namespace sph

@@ -16,6 +16,10 @@
 
 namespace sph {
 
+namespace io {
+class Archive;
+}
+
 enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, outlet = 2 };
 inline std::string_view to_string(ParticleKind kind) {
   return kind == ParticleKind::fluid ? "fluid" : kind == ParticleKind::wall ? "wall" : "outlet";
@@ -97,6 +101,9 @@ class ParticleStore {
 
   // Number of particles of one kind.
   std::size_t count(ParticleKind k) const;
+
+  // Saves every allocated field and the next id, or replaces the store with the archive's.
+  void persist(io::Archive& archive);
 
   // Calls f(name, vector) for every allocated field, core first. The names are the ones
   // the writers use.

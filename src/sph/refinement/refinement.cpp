@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -119,6 +120,11 @@ bool Refinement::daughters_fit(const ParticleStore& s, const NeighbourList& list
     }
   }
   return true;
+}
+
+void Refinement::persist(io::Archive& archive) {
+  archive.section("refinement");
+  archive.value(parent_of_);
 }
 
 std::size_t Refinement::split(ParticleStore& s, const NeighbourList& list) {

@@ -38,6 +38,10 @@
 
 namespace sph {
 
+namespace io {
+class Archive;
+}
+
 struct RefinementOptions {
   std::vector<Shape> zones;        // fluid particles inside any of these are split
   int min_neighbours = 0;          // a particle with fewer neighbours is split (0: off)
@@ -64,6 +68,8 @@ class Refinement {
   const RefinementOptions& options() const { return options_; }
   // The sibling sets still open for merging: (id / 4 of the daughters, the parent's id).
   const std::unordered_map<std::uint64_t, std::uint64_t>& parents() const { return parent_of_; }
+  // The parents of the sibling sets (a checkpoint's part: merging restores them).
+  void persist(io::Archive& archive);
 
  private:
   // Whether a criterion asks for particle i to be finer (whatever its level).

@@ -10,6 +10,7 @@
 #include "sph/diagnostics/dam_break.hpp"
 #include "sph/diagnostics/gas_breakthrough.hpp"
 #include "sph/solver/solver.hpp"
+#include "sph/io/archive.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/io/file_output.hpp"
 #include "sph/io/gnuplot.hpp"
@@ -270,6 +271,10 @@ class TankDrainProbe final : public AnalysisProbe {
     return std::string(text);
   }
   std::vector<double> picture_times() override { return std::exchange(pictures_, {}); }
+  void persist(io::Archive& archive) override {
+    archive.section("tank drain");
+    archive(breakthrough_, pictures_);
+  }
   Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
                         const std::filesystem::path*) const override {
     Json::Value v;

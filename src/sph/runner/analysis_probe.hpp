@@ -14,6 +14,10 @@
 
 namespace sph {
 
+namespace io {
+class Archive;
+}
+
 class AnalysisProbe {
  public:
   virtual ~AnalysisProbe() = default;
@@ -24,6 +28,8 @@ class AnalysisProbe {
   virtual std::optional<std::string> finished(double /*t*/, const std::vector<double>& /*row*/) { return std::nullopt; }
   // Picture times the analysis has come to ask for since it was last asked (after finished()).
   virtual std::vector<double> picture_times() { return {}; }
+  // What the probe has learnt from the rows so far (a checkpoint's part); most probes learn nothing.
+  virtual void persist(io::Archive& /*archive*/) {}
   // Whether summarise() draws the analysis' plots itself; otherwise the runner plots columns().
   virtual bool draws_own_plots() const { return false; }
   // The comparison over the whole run; `out_dir` (may be null) for extra files.

@@ -22,7 +22,7 @@ constexpr const char* lock_name = ".sph_run.lock";
 // A run's own files: what `sph run` writes, and nothing a user might keep beside them.
 const std::regex& output_pattern() {
   static const std::regex pattern(
-      R"((particles(_\d+\.vtp|\.pvd)|(diagnostics|probes|analysis)\.(csv|gp|png)|summary\.json|scene_as_run\.yaml|dam_break\.gp|)"
+      R"((particles(_\d+\.vtp|\.pvd)|(diagnostics|probes|analysis)\.(csv|gp|png)|summary\.json|scene_as_run\.yaml|checkpoint\.bin|dam_break\.gp|)"
       R"(front\.png|height\.png|dam_break_validation\.csv|martin_moyce_(front|height)\.csv|movie\.gif(\.part)?|)"
       R"(pictures\.png|[A-Za-z0-9_+-]+_t\d+\.\d{3}\.png)(\.tmp)?)");
   return pattern;
@@ -32,7 +32,7 @@ const std::regex& output_pattern() {
 
 bool is_run_output(const std::string& name) { return std::regex_match(name, output_pattern()); }
 
-OutputFolder::OutputFolder(std::filesystem::path dir, bool overwrite) : dir_(std::move(dir)) {
+OutputFolder::OutputFolder(std::filesystem::path dir, EarlierOutput earlier_output) : dir_(std::move(dir)) {
   io::ensure_directory(dir_);
   const std::filesystem::path lock_path = dir_ / lock_name;
   lock_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -50,9 +50,10 @@ OutputFolder::OutputFolder(std::filesystem::path dir, bool overwrite) : dir_(std
   if (::ftruncate(lock_, 0) != 0 || ::pwrite(lock_, pid.data(), pid.size(), 0) < 0) io::throw_os_error("write", lock_path, errno);
 
   std::vector<std::filesystem::path> earlier;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_))
-    if (entry.is_regular_file() && is_run_output(entry.path().filename().string())) earlier.push_back(entry.path());
-  if (!earlier.empty() && !overwrite) {
+  if (earlier_output != EarlierOutput::resume)
+    for (const auto& entry : std::filesystem::directory_iterator(dir_))
+      if (entry.is_regular_file() && is_run_output(entry.path().filename().string())) earlier.push_back(entry.path());
+  if (!earlier.empty() && earlier_output == EarlierOutput::refuse) {
     ::close(lock_);
     lock_ = -1;
     throw OutputFolderError("the output folder '" + dir_.string() + "' holds an earlier run's output (" +

@@ -4,6 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sstream>
+
+#include <json/reader.h>
+#include <json/writer.h>
+
+#include "sph/io/archive.hpp"
 
 namespace sph {
 
@@ -13,6 +19,7 @@ constexpr int picture_width = 900;   // pixels, for each field
 constexpr int movie_width = 480;     // small enough to mail: the default dam break's movie is 1.5 MB
 constexpr double movie_frame_delay = 0.1;  // [s]: the default dam break's 100 outputs in 10 s
 constexpr int sheet_columns = 3;
+constexpr const char* movie_range_note = "colours: widest 1-99 percentile so far";
 
 // The fluid's box, widened to the domain where that is finite; 1.5 x the fluid height upwards.
 io::WorldBox picture_box(const Scene& scene) {
@@ -64,6 +71,42 @@ PictureSeries::PictureSeries(const Scene& scene, const ParticleStore& store, con
   movie_range_set_.assign(fields_.size(), false);
 }
 
+void PictureSeries::resume(io::Archive& a) {
+  a.section("pictures");
+  std::string list;
+  std::vector<double> range_min, range_max;
+  std::vector<std::uint8_t> range_set;
+  bool movie = false;
+  a(list, range_min, range_max, range_set, movie);
+  std::istringstream text(list);
+  std::string errors;
+  if (!Json::parseFromStream(Json::CharReaderBuilder(), text, &list_, &errors) || range_min.size() != fields_.size() || range_max.size() != fields_.size() ||
+      range_set.size() != fields_.size())
+    throw io::ArchiveError("the checkpoint's pictures are not this scene's (picture_field changed?)");
+  for (std::size_t k = 0; k < fields_.size(); ++k) {
+    movie_fields_[k].range_min = range_min[k];
+    movie_fields_[k].range_max = range_max[k];
+    movie_range_set_[k] = range_set[k] != 0;
+    if (range_set[k]) movie_fields_[k].range_note = movie_range_note;
+  }
+  if (movie && wants_movie_) movie_ = std::make_unique<io::GifMovie>(dir_ / "movie.gif", movie_frame_delay, a);
+}
+
+void PictureSeries::save(io::Archive& a) {
+  a.section("pictures");
+  std::string list = Json::writeString(Json::StreamWriterBuilder(), list_);
+  std::vector<double> range_min, range_max;
+  std::vector<std::uint8_t> range_set;
+  for (std::size_t k = 0; k < fields_.size(); ++k) {
+    range_min.push_back(movie_fields_[k].range_min);
+    range_max.push_back(movie_fields_[k].range_max);
+    range_set.push_back(movie_range_set_[k]);
+  }
+  bool movie = movie_ != nullptr;
+  a(list, range_min, range_max, range_set, movie);
+  if (movie_) movie_->save(a);
+}
+
 io::RgbImage PictureSeries::render(const ParticleStore& store, std::vector<io::ParticleImageOptions> fields, double t,
                                    int width, Json::Value* ranges) const {
   std::vector<io::RgbImage> images;
@@ -90,7 +133,6 @@ void PictureSeries::picture(const ParticleStore& store, double t) {
   io::RgbImage image = render(store, fields_, t, picture_width, &entry["fields"]);
   io::write_png(dir_ / entry["file"].asString(), image);
   list_.append(entry);
-  pictures_.push_back(std::move(image));
 }
 
 void PictureSeries::movie_frame(const ParticleStore& store, double t) {
@@ -107,7 +149,7 @@ void PictureSeries::movie_frame(const ParticleStore& store, double t) {
     else if (movie_range_set_[k]) continue;
     o.range_min = widen ? std::min(o.range_min, frame.min) : frame.min;
     o.range_max = widen ? std::max(o.range_max, frame.max) : frame.max;
-    o.range_note = "colours: widest 1-99 percentile so far";
+    o.range_note = movie_range_note;
   }
   movie_->add(render(store, movie_fields_, t, movie_width, nullptr));
 }
@@ -115,7 +157,11 @@ void PictureSeries::movie_frame(const ParticleStore& store, double t) {
 void PictureSeries::finish(Json::Value& summary, bool write_files) {
   summary["pictures"] = list_;
   if (!write_files) return;  // an unfinished movie is closed by its destructor
-  if (pictures_.size() > 1) io::write_png(dir_ / "pictures.png", io::tile(pictures_, fields_.size() == 1 ? sheet_columns : 1));
+  if (list_.size() > 1) {  // read back, not kept: a long run draws many
+    std::vector<io::RgbImage> pictures;
+    for (const Json::Value& entry : list_) pictures.push_back(io::read_png(dir_ / entry["file"].asString()));
+    io::write_png(dir_ / "pictures.png", io::tile(pictures, fields_.size() == 1 ? sheet_columns : 1));
+  }
   if (!movie_) return;
   movie_->finish();
   summary["movie"]["file"] = "movie.gif";

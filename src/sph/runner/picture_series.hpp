@@ -29,6 +29,10 @@ class PictureSeries {
   void movie_frame(const ParticleStore& store, double t);  // an output time
   // summary.json's `pictures`; with `write_files`, the sheet and the movie (and its `movie` entry).
   void finish(Json::Value& summary, bool write_files = true);
+  // The pictures drawn and the movie so far (a checkpoint's part), and a checkpointed run's
+  // continued from where save() left them.
+  void save(io::Archive& archive);
+  void resume(io::Archive& archive);
 
  private:
   io::RgbImage render(const ParticleStore& store, std::vector<io::ParticleImageOptions> fields, double t, int width,
@@ -39,7 +43,6 @@ class PictureSeries {
   std::vector<bool> movie_range_set_;                   // by a frame where the field varied
   std::string name_;  // the fields' names joined, for file names
   std::filesystem::path dir_;
-  std::vector<io::RgbImage> pictures_;
   Json::Value list_{Json::arrayValue};
   bool wants_movie_ = false;
   std::unique_ptr<io::GifMovie> movie_;

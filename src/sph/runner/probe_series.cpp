@@ -4,18 +4,32 @@
 #include <map>
 #include <string>
 
+#include "sph/io/archive.hpp"
 #include "sph/io/file_output.hpp"
 #include "sph/io/gnuplot.hpp"
 
 namespace sph {
 
-ProbeSeries::ProbeSeries(const Scene& scene, const std::filesystem::path* out_dir)
+ProbeSeries::ProbeSeries(const Scene& scene, const std::filesystem::path* out_dir, io::Archive* resumed)
     : scene_(scene), context_{scene.solver.kernel, scene.solver.eos.rho0, scene.solver.eos.background} {
+  std::uint64_t csv_size = 0;
+  if (resumed) {
+    resumed->section("probes");
+    (*resumed)(last_, csv_size);
+  }
   if (scene.probes.empty() || !out_dir) return;
   dir_ = *out_dir;
   std::vector<std::string> columns{"t"};
   for (const ProbeSpec& p : scene.probes) columns.push_back(p.name);
-  csv_ = std::make_unique<io::CsvWriter>(dir_ / "probes.csv", columns);
+  csv_ = resumed ? std::make_unique<io::CsvWriter>(dir_ / "probes.csv", columns, csv_size)
+                 : std::make_unique<io::CsvWriter>(dir_ / "probes.csv", columns);
+}
+
+void ProbeSeries::save(io::Archive& archive) const {
+  std::vector<double> last = last_;
+  std::uint64_t csv_size = csv_ ? csv_->size() : 0;
+  archive.section("probes");
+  archive(last, csv_size);
 }
 
 void ProbeSeries::record(const ParticleStore& store, double t) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "sph/io/archive.hpp"
 #include "sph/io/csv_writer.hpp"
 #include "sph/scene/scene.hpp"
 
@@ -14,12 +15,15 @@ namespace sph {
 
 class ProbeSeries {
  public:
-  // Writes nothing without probes or with `out_dir` null.
-  ProbeSeries(const Scene& scene, const std::filesystem::path* out_dir);
+  // Writes nothing without probes or with `out_dir` null. With `resumed`, continues probes.csv
+  // from where save() left it.
+  ProbeSeries(const Scene& scene, const std::filesystem::path* out_dir, io::Archive* resumed = nullptr);
   void record(const ParticleStore& store, double t);
   // The probes' summary (name, quantity, last value), and the plot when files are written and
   // `plot` is set.
   Json::Value finish(bool plot = true) const;
+  // The last values and how much of probes.csv is written (a checkpoint's part).
+  void save(io::Archive& archive) const;
 
  private:
   const Scene& scene_;

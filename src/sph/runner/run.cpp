@@ -22,6 +22,7 @@
 #include "sph/runner/output_folder.hpp"
 #include "sph/runner/picture_series.hpp"
 #include "sph/runner/probe_series.hpp"
+#include "sph/runner/report.hpp"
 #include "sph/scene/size_estimate.hpp"
 
 namespace sph {
@@ -61,6 +62,10 @@ class OutputSchedule {
       due.push_back(pictures_[next_picture_++]);
     return due;
   }
+  void persist(io::Archive& a) {
+    a.section("schedule");
+    a(pictures_, next_picture_);
+  }
 
  private:
   static constexpr double tolerance = 1e-9;
@@ -83,6 +88,29 @@ struct Row {
   std::size_t removed;
   double drained_mass, escaped_mass;
   std::vector<double> probe;  // the analysis' own columns
+  void persist(io::Archive& a) { a(t, steps, dt, limit, flow, removed, drained_mass, escaped_mass, probe); }
+};
+
+// What the run has recorded and counted so far: the summary is made of it, a checkpoint holds it.
+struct RunRecord {
+  std::vector<Row> rows;
+  std::map<TimeStepLimit, std::size_t> limit_counts;
+  TimeStepLimit last_limit = TimeStepLimit::fixed;
+  double last_dt = 0.0;
+  double particle_steps = 0.0;  // summed per step: splitting, merging and outlets change the count
+  std::optional<StabilityVerdict> verdict;  // the first limit the run broke
+  std::vector<std::string> warnings;
+  std::vector<double> resumed_at;  // the times it was resumed from
+
+  void persist(io::Archive& a) {
+    a.section("record");
+    a(rows, limit_counts, last_limit, last_dt, particle_steps, warnings, resumed_at);
+    bool broke = verdict.has_value();
+    a(broke);
+    if (!broke) return verdict.reset();
+    if (!verdict) verdict.emplace();
+    a(verdict->measure, verdict->value, verdict->limit, verdict->t, verdict->where);
+  }
 };
 
 std::vector<std::string> csv_columns(const AnalysisProbe* probe) {
@@ -111,10 +139,11 @@ std::vector<double> csv_values(const Row& r, const Row& first) {
   return v;
 }
 
+// The rates are over `wall_seconds` since the solver was at `start` (the run's start, or where it resumed).
 void print_progress(const Solver& solver, const Scene& scene, std::size_t particles, TimeStepLimit limit, double dt,
-                    double wall_seconds, bool to_terminal) {
-  const double rate = wall_seconds > 0.0 ? static_cast<double>(solver.steps()) / wall_seconds : 0.0;
-  const double sim_rate = wall_seconds > 0.0 ? solver.time() / wall_seconds : 0.0;
+                    double wall_seconds, const Row& start, bool to_terminal) {
+  const double rate = wall_seconds > 0.0 ? static_cast<double>(solver.steps() - start.steps) / wall_seconds : 0.0;
+  const double sim_rate = wall_seconds > 0.0 ? (solver.time() - start.t) / wall_seconds : 0.0;
   const double eta = sim_rate > 0.0 ? (scene.end_time - solver.time()) / sim_rate : 0.0;
   std::fprintf(stderr, "%st = %.4f / %.4g s  step %zu  dt %.2e (%s)  %zu particles  %.0f steps/s  ETA %dm%02ds%s",
                to_terminal ? "\r" : "", solver.time(), scene.end_time, solver.steps(), dt,
@@ -125,16 +154,33 @@ void print_progress(const Solver& solver, const Scene& scene, std::size_t partic
 
 }  // namespace
 
+Resumable read_checkpoint(const std::filesystem::path& run_dir) {
+  if (!std::filesystem::exists(run_dir / checkpoint_file) && std::filesystem::exists(run_dir / "summary.json") &&
+      read_summary(run_dir)["status"].asString() == "done")
+    throw io::ArchiveError("the run in '" + run_dir.string() + "' reached its end (summary.json: done): nothing to resume");
+  Resumable r;
+  r.checkpoint = io::Checkpoint::read(run_dir / checkpoint_file);
+  io::Archive& scene = r.checkpoint.part("scene");
+  scene.section("scene");
+  scene(r.scene_yaml, r.scene_source, r.checkpoint_every, r.time);
+  return r;
+}
+
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
+  io::Checkpoint* const resumed = options.resume;
   refuse_if_too_big(estimate_run(scene), available_memory_bytes(),
                     options.write_files ? std::min(options.disk_budget, available_disk_bytes(options.out_dir))
                                         : std::numeric_limits<double>::infinity());
   BuiltScene built = build_scene(scene);
   ParticleStore& store = built.particles;
   const std::size_t fluid_count = store.count(ParticleKind::fluid), wall_count = store.count(ParticleKind::wall);
-  Solver solver(store, built.solver);
+  if (resumed) store.persist(resumed->part("particles"));
+  const std::unique_ptr<Solver> solver_owner = resumed ? std::make_unique<Solver>(store, built.solver, resumed->part("solver"))
+                                                       : std::make_unique<Solver>(store, built.solver);
+  Solver& solver = *solver_owner;
   const std::unique_ptr<AnalysisProbe> probe = make_analysis_probe(scene);
+  if (probe && resumed) probe->persist(resumed->part("analysis"));
 
   FlowMeasureOptions measures;
   measures.rho0 = scene.solver.eos.rho0;
@@ -169,7 +215,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
   std::optional<OutputFolder> folder;  // locked, cleaned and watched while the run writes into it
   if (options.write_files) {
-    folder.emplace(options.out_dir, options.overwrite);
+    folder.emplace(options.out_dir, resumed ? EarlierOutput::resume : options.overwrite ? EarlierOutput::overwrite : EarlierOutput::refuse);
     // After a SIGKILL it says why there is no summary.
     write_status("running", "no summary: the run is still going, or was killed before its end (diagnostics.csv holds what it reached)");
     io::write_file_atomic(options.out_dir / "scene_as_run.yaml", scene.effective_yaml);
@@ -180,22 +226,45 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   try {
     if (options.write_files) {
       if (scene.output.vtk) vtk = std::make_unique<io::VtkSeriesWriter>(options.out_dir);
-      csv = std::make_unique<io::CsvWriter>(options.out_dir / "diagnostics.csv", csv_columns(probe.get()));
+      if (vtk && resumed) vtk->persist(resumed->part("vtk"));
+      const std::filesystem::path path = options.out_dir / "diagnostics.csv";
+      if (resumed) {
+        std::uint64_t size = 0;
+        io::Archive& part = resumed->part("diagnostics");
+        part.section("diagnostics.csv");
+        part(size);
+        csv = std::make_unique<io::CsvWriter>(path, csv_columns(probe.get()), size);
+      } else {
+        csv = std::make_unique<io::CsvWriter>(path, csv_columns(probe.get()));
+      }
+      if (resumed) pictures.resume(resumed->part("pictures"));
     }
-    probe_series = std::make_unique<ProbeSeries>(scene, options.write_files ? &options.out_dir : nullptr);
+    probe_series = std::make_unique<ProbeSeries>(scene, options.write_files ? &options.out_dir : nullptr,
+                                                 resumed ? &resumed->part("probes") : nullptr);
   } catch (const std::exception& e) {  // nothing ran: the summary says why, and the caller is told
     write_status("output failed", std::string("output failed before the first step: ") + e.what());
     throw;
   }
 
-  std::vector<Row> rows;
-  std::map<TimeStepLimit, std::size_t> limit_counts;
-  TimeStepLimit last_limit = scene.solver.time_step.adaptive ? TimeStepLimit::acoustic : TimeStepLimit::fixed;
-  double last_dt = 0.0;
-  double particle_steps = 0.0;  // summed per step: splitting, merging and outlets change the count
-
-  std::optional<StabilityVerdict> verdict;  // the first limit the run broke
-  Json::Value warnings(Json::arrayValue);
+  RunRecord record_so_far;
+  record_so_far.last_limit = scene.solver.time_step.adaptive ? TimeStepLimit::acoustic : TimeStepLimit::fixed;
+  OutputSchedule schedule(scene);
+  double earlier_wall_seconds = 0.0;  // before the run was last resumed
+  if (resumed) {
+    record_so_far.persist(resumed->part("run"));
+    resumed->part("timing").section("timing");
+    resumed->part("timing")(earlier_wall_seconds);
+    schedule.persist(resumed->part("schedule"));
+    record_so_far.resumed_at.push_back(solver.time());
+    result.stable = !record_so_far.verdict;
+  }
+  std::vector<Row>& rows = record_so_far.rows;
+  std::map<TimeStepLimit, std::size_t>& limit_counts = record_so_far.limit_counts;
+  TimeStepLimit& last_limit = record_so_far.last_limit;
+  double& last_dt = record_so_far.last_dt;
+  double& particle_steps = record_so_far.particle_steps;
+  std::optional<StabilityVerdict>& verdict = record_so_far.verdict;
+  std::vector<std::string>& warnings = record_so_far.warnings;
   auto energy = [](const Row& r) { return r.flow.kinetic_energy + r.flow.potential_energy; };
   auto record = [&]() {
     Row row{solver.time(), solver.steps(), last_dt, last_limit, measure_flow(store, solver.neighbours(), measures),
@@ -219,17 +288,19 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       std::snprintf(text, sizeof text,
                     "weak compressibility violated: mean density error %.3g > %.3g at t = %.4g s (c0 too small?)",
                     row.flow.mean_density_error, criteria.warn_mean_density_error, row.t);
-      warnings.append(text);
+      warnings.emplace_back(text);
       if (options.progress) std::fprintf(stderr, "%ssph: warning: %s\n", isatty(STDERR_FILENO) ? "\n" : "", text);
     }
   };
-  OutputSchedule schedule(scene);
   auto draw_pictures = [&]() {
     for (double t : schedule.pictures_due(solver.time())) pictures.picture(store, t);
   };
 
   const bool terminal = options.progress && isatty(STDERR_FILENO);
   const Clock::time_point start = Clock::now();
+  Row session_start{};
+  session_start.t = solver.time();
+  session_start.steps = solver.steps();
   Clock::time_point last_progress = start;
   // An output time's row, and what the analysis makes of it: more pictures, or a reason to stop.
   auto record_output = [&]() -> std::optional<std::string> {
@@ -239,15 +310,50 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     schedule.add_pictures(probe->picture_times());
     return done;
   };
+  // The whole state, for sph resume: written whole or not at all (a temporary file renamed).
+  const double checkpoint_every = options.checkpoint_every;
+  auto write_checkpoint = [&]() {
+    if (!options.write_files) return;
+    io::Checkpoint c;
+    io::Archive& scene_part = c.part("scene");
+    std::string yaml = scene.effective_yaml, source = scene.source;
+    double every = checkpoint_every, t = solver.time();
+    scene_part.section("scene");
+    scene_part(yaml, source, every, t);
+    store.persist(c.part("particles"));
+    solver.persist(c.part("solver"));
+    if (probe) probe->persist(c.part("analysis"));
+    record_so_far.persist(c.part("run"));
+    double wall_seconds = earlier_wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
+    c.part("timing").section("timing");
+    c.part("timing")(wall_seconds);
+    schedule.persist(c.part("schedule"));
+    if (vtk) vtk->persist(c.part("vtk"));
+    std::uint64_t csv_size = csv->size();
+    c.part("diagnostics").section("diagnostics.csv");
+    c.part("diagnostics")(csv_size);
+    pictures.save(c.part("pictures"));
+    probe_series->save(c.part("probes"));
+    c.write(options.out_dir / checkpoint_file);
+  };
+  // The first checkpoint time after t.
+  auto next_checkpoint = [&](double t) {
+    return checkpoint_every > 0.0 ? (std::floor(t / checkpoint_every + 1e-9) + 1.0) * checkpoint_every
+                                  : std::numeric_limits<double>::infinity();
+  };
+  double checkpoint_due = next_checkpoint(solver.time());
   std::optional<std::string> analysis_done;
   auto stopped_unstable = [&] { return verdict && criteria.stop_when_unstable; };
   try {
-    analysis_done = record_output();
-    draw_pictures();
-    if (stopped_unstable()) result.diagnosis = "unstable at the start: " + verdict->describe();
-    if (analysis_done) result.ended_by = *analysis_done;
+    if (!resumed) {
+      analysis_done = record_output();
+      draw_pictures();
+      if (stopped_unstable()) result.diagnosis = "unstable at the start: " + verdict->describe();
+      if (analysis_done) result.ended_by = *analysis_done;
+    }
     while (!stopped_unstable() && !analysis_done && !schedule.reached_end(solver.time())) {
       if (options.stop_requested && options.stop_requested->load()) {
+        write_checkpoint();
         result.interrupted = true;
         result.diagnosis = "interrupted at t = " + std::to_string(solver.time()) + " s";
         break;
@@ -267,10 +373,21 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         result.diagnosis = "unstable: " + verdict->describe();
         break;
       }
+      if (schedule.reached_end(solver.time())) break;  // done: no checkpoint to resume from
+      if (solver.time() >= options.stop_at) {
+        write_checkpoint();
+        result.interrupted = result.paused = true;
+        result.diagnosis = "paused at t = " + std::to_string(solver.time()) + " s (--stop-at)";
+        break;
+      }
+      if (solver.time() >= checkpoint_due - 1e-9 * checkpoint_every) {
+        write_checkpoint();
+        checkpoint_due = next_checkpoint(solver.time());
+      }
       const Clock::time_point now = Clock::now();
       if (options.progress && now - last_progress > std::chrono::milliseconds(terminal ? 500 : 10000)) {
         print_progress(solver, scene, store.size(), step.limit, step.dt, std::chrono::duration<double>(now - start).count(),
-                       terminal);
+                       session_start, terminal);
         last_progress = now;
       }
     }
@@ -286,9 +403,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     result.output_failed = true;
     result.diagnosis = std::string("output failed: ") + e.what();
   }
-  const double wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const double wall_seconds = earlier_wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
   if (options.progress) {
-    print_progress(solver, scene, store.size(), last_limit, last_dt, wall_seconds, terminal);
+    print_progress(solver, scene, store.size(), last_limit, last_dt, wall_seconds - earlier_wall_seconds, session_start, terminal);
     if (terminal) std::fprintf(stderr, "\n");
   }
 
@@ -367,7 +484,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     }
     v["text"] = verdict->describe();
   }
-  s["warnings"] = warnings;
+  s["warnings"] = Json::Value(Json::arrayValue);
+  for (const std::string& w : warnings) s["warnings"].append(w);
+  for (const double t : record_so_far.resumed_at) s["resumed_at"].append(t);
   st["mass_balance_error"] = mass_balance_error(rows.back(), rows.front());
   s["drained_mass"] = solver.drained_mass();
   s["escaped_mass"] = solver.escaped_mass();
@@ -404,8 +523,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   }
   s["diagnosis"] = result.diagnosis;
   s["output_failed"] = result.output_failed;
-  s["status"] = result.interrupted ? "interrupted" : result.output_failed ? "output failed" : !result.diagnosis.empty() ? "stopped" : "done";
+  s["status"] = result.paused ? "paused" : result.interrupted ? "interrupted" : result.output_failed ? "output failed" : !result.diagnosis.empty() ? "stopped" : "done";
   if (options.write_files) io::write_json(options.out_dir / "summary.json", s);  // recreates a removed folder to say so
+  // A run that reached its end has nothing to resume; any other keeps its checkpoint.
+  if (options.write_files && s["status"].asString() == "done") {
+    std::error_code ignored;
+    std::filesystem::remove(options.out_dir / checkpoint_file, ignored);
+  }
   return result;
 }
 

@@ -5,8 +5,10 @@
 //   <field>_t<time>.png, pictures.png      (particles coloured by a field, no ParaView needed)
 //   diagnostics.png (+ .gp)                (conservation and stability measures against time)
 //   summary.json                           (counts, timing, stability, validation numbers)
+//   checkpoint.bin                         (the whole state, every checkpoint_every and when stopped early)
 // A run that goes non-finite, loses fluid through a wall or is interrupted stops with a diagnosis
-// (terminal and summary.json) and keeps everything written so far.
+// (terminal and summary.json) and keeps everything written so far. A run resumed from its
+// checkpoint continues its files and ends bitwise as the same run done in one go.
 
 #include <json/value.h>
 
@@ -15,6 +17,7 @@
 #include <limits>
 #include <string>
 
+#include "sph/io/archive.hpp"
 #include "sph/scene/scene.hpp"
 
 namespace sph {
@@ -29,11 +32,18 @@ struct RunOptions {
   double disk_budget = std::numeric_limits<double>::infinity();
   // A folder holding an earlier run's output is refused unless this is set; then it is cleaned.
   bool overwrite = false;
+  // Simulated time between checkpoints [s]; 0: a checkpoint only when the run is interrupted.
+  double checkpoint_every = 0.0;
+  // The run pauses (with a checkpoint) at the first step that reaches this time.
+  double stop_at = std::numeric_limits<double>::infinity();
+  // Continue the run in out_dir from this checkpoint (read_checkpoint) instead of starting it.
+  io::Checkpoint* resume = nullptr;
 };
 
 struct RunResult {
   bool stable = true;
-  bool interrupted = false;
+  bool interrupted = false;  // by a signal, or paused
+  bool paused = false;       // at stop_at, to be resumed
   bool output_failed = false;  // a file could not be written (the diagnosis says which)
   std::string diagnosis;  // why the run stopped early, failing; empty when it reached end_time
   std::string ended_by;   // why it ended before end_time having shown what its analysis asks for
@@ -41,5 +51,16 @@ struct RunResult {
 };
 
 RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// The checkpoint in a run's folder, and the scene it ran (its effective text and source name).
+struct Resumable {
+  io::Checkpoint checkpoint;
+  std::string scene_yaml, scene_source;
+  double checkpoint_every = 0.0;  // the interval the run was given
+  double time = 0.0;              // the checkpoint's
+};
+// Throws io::ArchiveError naming the file when there is no usable checkpoint.
+Resumable read_checkpoint(const std::filesystem::path& run_dir);
+inline constexpr const char* checkpoint_file = "checkpoint.bin";
 
 }  // namespace sph

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "sph/io/archive.hpp"
 #include "sph/neighbours/periodic_search.hpp"
 #include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
@@ -203,7 +204,11 @@ void Solver::assemble(const K& kernel) {
                               : pair_table_pass<K, false>(kernel, columns, o.eos.rho0, periodicity, pair_table_);
 }
 
-Solver::Solver(ParticleStore& store, SolverOptions options)
+Solver::Solver(ParticleStore& store, SolverOptions options) : Solver(store, std::move(options), nullptr) {}
+
+Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive& state) : Solver(store, std::move(options), &state) {}
+
+Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed)
     : store_(store),
       options_(std::move(options)),
       support_(kernel_support(options_.kernel)),
@@ -214,7 +219,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
   if (options_.shifting) store_.enable(OptionalField::shift);
   if (options_.smoothing_length.form != SmoothingLengthForm::fixed) {
     store_.enable(OptionalField::reference_smoothing_length);
-    store_.h0 = store_.h;
+    if (!resumed) store_.h0 = store_.h;
   }
   std::visit([&](const auto& k) { assemble(k); }, options_.kernel);
   options_.time_step.mu = options_.mu;
@@ -225,6 +230,13 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
     refinement_ = std::make_unique<Refinement>(*options_.refinement, options_.kernel, options_.eos.rho0,
                                                periodicity_of(domain),
                                                [domain](double x, double y) { return domain.contains(x, y); });
+  }
+  if (resumed) {
+    persist(*resumed);
+    search(false);  // neighbours() of the restored particles; a step searches again before it uses them
+    return;
+  }
+  if (refinement_) {
     // The initial state refined as the criteria ask, one level a pass.
     for (int level = 0; level < options_.refinement->max_level; ++level) {
       build_neighbours();
@@ -240,6 +252,13 @@ Solver::Solver(ParticleStore& store, SolverOptions options)
 }
 
 Solver::~Solver() = default;
+
+void Solver::persist(io::Archive& archive) {
+  archive.section("solver");
+  archive(time_, steps_, removed_at_outlets_, removed_escaped_, split_count_, merge_count_, drained_mass_, escaped_mass_);
+  scheme_.persist(archive);
+  if (refinement_) refinement_->persist(archive);
+}
 
 template <class K>
 void Solver::refuse_summation_on_a_free_surface(const K& kernel) const {

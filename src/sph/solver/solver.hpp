@@ -35,6 +35,10 @@
 
 namespace sph {
 
+namespace io {
+class Archive;
+}
+
 enum class DensityForm { continuity, summation };
 // "continuity" or "summation"; throws std::invalid_argument otherwise.
 DensityForm parse_density_form(std::string_view name);
@@ -141,7 +145,15 @@ class Solver final : private StepServices {
   // and the diagnostics need). Throws std::invalid_argument for a combination the physics does
   // not allow (summation density (18) on a free surface, say), with the reason.
   Solver(ParticleStore& store, SolverOptions options);
+  // Continues from a checkpoint: `store` holds its particles (ParticleStore::persist), and the
+  // solver's own state (time, step, counters, the integrator's and the refinement's memory) is
+  // read from `state`, where persist() wrote it. Nothing is evaluated again: the next step is the
+  // one the checkpointed run would have taken.
+  Solver(ParticleStore& store, SolverOptions options, io::Archive& state);
   ~Solver() override;
+
+  // Saves the solver's own state (a checkpoint's part, after the store's).
+  void persist(io::Archive& archive);
 
   // One time step, at most max_dt long (to land on output times). Throws SimulationError when a
   // value goes non-finite or a fluid particle leaves the domain; the store then holds the state
@@ -169,6 +181,7 @@ class Solver final : private StepServices {
   std::string_view neighbour_search_name() const { return search_->name(); }
 
  private:
+  Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed);
   template <class K>
   void assemble(const K& kernel);
   void build_neighbours(bool pilot = false);

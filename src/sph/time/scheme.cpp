@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -184,6 +185,11 @@ void Scheme::enable_fields(ParticleStore& s) const {
   if (kind_ == IntegratorKind::leapfrog) s.enable(OptionalField::staggered);
   if (kind_ == IntegratorKind::leapfrog && options_.integrate_smoothing_length)
     s.enable(OptionalField::staggered_smoothing_length);
+}
+
+void Scheme::persist(io::Archive& archive) {
+  archive.section("scheme");
+  archive(previous_dt_, started_);
 }
 
 void Scheme::run(std::span<const Stage> stages, ParticleStore& s, double t, double dt, std::size_t step,

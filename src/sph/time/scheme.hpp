@@ -23,6 +23,10 @@
 
 namespace sph {
 
+namespace io {
+class Archive;
+}
+
 // The groups of passes a stage can evaluate (the solver assembles each from the scene).
 enum class PassGroup : std::uint8_t {
   pilot_density,     // AKDE (27): summation density with the reference smoothing length
@@ -107,6 +111,8 @@ class Scheme {
   void evaluate_initial_state(ParticleStore& store, StepServices& services) {
     run(initial_, store, 0.0, 0.0, 0, services);
   }
+  // The memory a step keeps for the next (a checkpoint's part).
+  void persist(io::Archive& archive);
 
  private:
   void run(std::span<const Stage> stages, ParticleStore& store, double t, double dt, std::size_t step,
