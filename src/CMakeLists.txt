@@ -25,6 +25,7 @@ add_library(sph2d
   sph/scene/scene_builder.cpp
   sph/scene/size_estimate.cpp
   sph/scene/builtin_scenes.cpp
+  sph/scene/key_reference.cpp
   sph/diagnostics/flow_diagnostics.cpp
   sph/diagnostics/enclosed_voids.cpp
   sph/diagnostics/gas_breakthrough.cpp

@@ -6,6 +6,7 @@
 //   sph resume DIR [--threads N] [--checkpoint-every T] [--stop-at T] [--quiet]
 //   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB]
 //   sph scenes
+//   sph keys                            (every scene key, from the parser)
 //   sph init SCENE > my_case.yaml
 //   sph compare RUN_DIR... [--picture pressure_t0.400.png --out side_by_side.png]
 //   sph split-error --kernel K [--out DIR]
@@ -32,6 +33,7 @@
 #include "sph/runner/split_error_map.hpp"
 #include "sph/runner/study.hpp"
 #include "sph/scene/builtin_scenes.hpp"
+#include "sph/scene/key_reference.hpp"
 
 namespace {
 
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB]")->check(CLI::PositiveNumber);
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the built-in scenes");
+  CLI::App* keys_cmd = app.add_subcommand("keys", "print every scene key: what it takes, its default and its rules (Markdown)");
   std::string init_scene;
   CLI::App* init_cmd = app.add_subcommand("init", "print a built-in scene as a YAML file to start from");
   init_cmd->add_option("scene", init_scene, "built-in scene name")->required();
@@ -217,6 +220,10 @@ int main(int argc, char** argv) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
       std::fputs(sph::check_scene(parsed, output_dir(out, parsed), disk_budget_gb * 1e9).c_str(), stdout);
+      return 0;
+    }
+    if (*keys_cmd) {
+      std::fputs(sph::key_reference(sph::key_catalogue()).c_str(), stdout);
       return 0;
     }
     if (*scenes_cmd) {

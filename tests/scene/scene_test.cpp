@@ -3,10 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <set>
 
 #include "sph/scene/builtin_scenes.hpp"
 #include "sph/scene/expression.hpp"
+#include "sph/scene/key_reference.hpp"
 
 namespace sph {
 namespace {
@@ -287,6 +292,14 @@ TEST(SceneErrors, UnknownKeyNamesKeyAndLine) {
   expect_refused(minimal, "'foo'", {"foo=1"});
 }
 
+// An analysis named by a word reads no keys of its own from the top level (it once marked a
+// top-level `y0` as known there).
+TEST(SceneErrors, AnAnalysisByNameTakesNoTopLevelKeys) {
+  const std::string poiseuille(find_builtin_scene("poiseuille")->yaml);
+  ASSERT_NE(poiseuille.find("analysis: poiseuille"), std::string::npos);
+  expect_refused(poiseuille + "y0: 0.5\n", "'y0': unknown key");
+}
+
 TEST(SceneErrors, WrongTypes) {
   expect_refused(replace(minimal, "c0: 20", "c0: fast"), "'c0'");
   expect_refused(replace(minimal, "c0: 20", "c0: [1, 2]"), "expected a number");
@@ -405,6 +418,45 @@ TEST(SceneErrors, TankDrainGeometryIsChecked) {
   expect_refused(tank, "the outflow velocity of drain points into the fluid", {"outlets.0.velocity=[0, 1]"});
   expect_refused(tank, "an outflow layer's velocity must not be zero", {"outlets.0.velocity=[0, 0]"});
   expect_refused(tank, "'outlets.0.ramp': the ramp time must be >= 0", {"ramp=-1"});
+}
+
+// sph keys: the parser's own list of the keys it reads, with what each takes, its default and
+// its rules; docs/scenes.md explains every one of them (a key the parser reads and the docs do not
+// name fails here).
+TEST(KeyReference, ListsTheParsersKeysAndTheDocsNameThemAll) {
+  const KeyCatalogue keys = key_catalogue();
+  ASSERT_GT(keys.size(), 80u);
+  const KeyInfo& layers = keys.at("walls.N.layers");
+  EXPECT_EQ(layers.takes, "whole number");
+  EXPECT_EQ(layers.fallback, "3");
+  ASSERT_EQ(layers.rules.size(), 1u);
+  EXPECT_NE(layers.rules.begin()->find("1 to 20"), std::string::npos);
+  EXPECT_EQ(keys.at("kernel").takes, "one of gaussian, cubic, wendland, liq");
+  EXPECT_EQ(keys.at("refinement.eta").rules, std::set<std::string>{"must lie in (0, 1)"});
+  const std::string table = key_reference(keys);
+  EXPECT_NE(table.find("| `walls.N.layers` | whole number | 3 | must be 1 to 20"), std::string::npos) << table;
+
+  std::ifstream in(std::string(SPH_SOURCE_DIR) + "/docs/scenes.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(docs.size(), 1000u);
+  std::set<std::string> named;  // every word inside a `code span` of the docs
+  for (std::size_t open = docs.find('`'); open != std::string::npos; open = docs.find('`', open + 1)) {
+    const std::size_t close = docs.find('`', open + 1);
+    if (close == std::string::npos) break;
+    const std::string span = docs.substr(open + 1, close - open - 1);
+    for (std::size_t k = 0; k < span.size();) {
+      std::size_t end = k;
+      while (end < span.size() && (std::isalnum(static_cast<unsigned char>(span[end])) || span[end] == '_')) ++end;
+      if (end > k) named.insert(span.substr(k, end - k));
+      k = end + 1;
+    }
+    open = close;
+  }
+  EXPECT_TRUE(named.count("shifting") && !named.count("kernl"));  // the words of the code spans, no more
+  for (const auto& [path, info] : keys) {
+    const std::string leaf = path.substr(path.rfind('.') + 1);
+    EXPECT_TRUE(named.count(leaf)) << "docs/scenes.md does not name the key " << path << " (" << info.takes << ")";
+  }
 }
 
 }  // namespace

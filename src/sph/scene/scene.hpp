@@ -4,7 +4,9 @@
 // text to Scene, and build_scene() the one path from Scene to particles.
 
 #include <array>
+#include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -136,11 +138,21 @@ std::optional<Shape> wall_penetration_region(const Wall& w, double dp);
 bool region_contains(const FluidRegion& region, Point p);
 std::vector<Point> fill_region(const FluidRegion& region, double dp);
 
+// What the parser knows of one key (sph keys prints them): what it takes, its default, and the
+// rules its value must meet, as the parser states them when it checks them.
+struct KeyInfo {
+  std::string takes;     // "number", "one of verlet, leapfrog", "list of mappings", ...
+  std::string fallback;  // the default, as text; empty: none (required, or off)
+  std::set<std::string> rules;
+};
+// By the key's dotted path, list indices written N: "walls.N.layers".
+using KeyCatalogue = std::map<std::string, KeyInfo>;
+
 // Parses and checks a scene. `source_name` is used in messages ("dam_break.yaml"). Each override
 // is "key=value" (--set): key a top-level key, a dotted path into the document ("walls.0.layers"),
-// or the name of a parameter.
+// or the name of a parameter. `keys`, if given, receives every key the parser read.
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides = {});
+                  const std::vector<std::string>& overrides = {}, KeyCatalogue* keys = nullptr);
 
 // The particles of a scene: fluid regions filled on their lattice with their initial state, wall
 // particles around them. Wall motions are attached to the solver options by the ids they get.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "sph/io/file_output.hpp"
 #include "sph/scene/scene.hpp"
 #include "sph/scene/scene_reader.hpp"
 #include "sph/scene/size_estimate.hpp"
@@ -165,15 +166,17 @@ void read_parameters(const YAML::Node& root, SceneSource& source) {
   }
 }
 
+// A rule a key's value must meet: refused naming the key when broken, and listed by sph keys.
+void require(bool ok, const SceneSection& s, const std::string& key, const std::string& what) {
+  s.rule(key, what);
+  if (!ok) s.fail(key, what);
+}
+
 Rectangle read_rectangle(const SceneSection& s, const std::string& key) {
   const std::vector<double> v = s.numbers(key, 4);
   const Rectangle r{v[0], v[1], v[2], v[3]};
-  if (!(r.x1 > r.x0 && r.y1 > r.y0)) s.fail(key, "expected [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+  require(r.x1 > r.x0 && r.y1 > r.y0, s, key, "expected [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
   return r;
-}
-
-void require(bool ok, const SceneSection& s, const std::string& key, const std::string& what) {
-  if (!ok) s.fail(key, what);
 }
 
 // Exactly one of rectangle / circle / ellipse / polygon.
@@ -198,6 +201,8 @@ Shape read_shape(const SceneSection& s) {
     s.fail(shapes.empty() ? "rectangle" : key, "a region needs exactly one of rectangle, circle, ellipse or polygon");
   }
   const std::string problem = shape_problem(shapes.front());
+  if (key != "rectangle")  // read_rectangle states its own
+    s.rule(key, key == "circle" ? "radius > 0" : key == "ellipse" ? "both axes > 0" : "at least 3 distinct vertices, no edges that cross");
   if (!problem.empty()) s.fail(key, problem);
   return shapes.front();
 }
@@ -228,7 +233,7 @@ FluidRegion read_fluid(const SceneSection& f) {
   region.lattice = f.choice("lattice", {"square", "hexagonal"}, "square") == "square" ? Lattice::square : Lattice::hexagonal;
   std::tie(region.vx, region.vy) = f.expression_pair("velocity", {"x", "y"}, "0");
   region.jitter = f.number("jitter", 0.0);
-  if (!(region.jitter >= 0.0 && region.jitter < 0.5)) f.fail("jitter", "must lie in [0, 0.5) (in units of dp)");
+  require(region.jitter >= 0.0 && region.jitter < 0.5, f, "jitter", "must lie in [0, 0.5) (in units of dp)");
   // pressure: hydrostatic (below a free surface at `surface`, default the region's top), zero, or
   // any expression of x and y.
   const std::string pressure = f.word("pressure", "hydrostatic");
@@ -278,6 +283,14 @@ Analysis read_analysis(const SceneSection& top, const Scene& scene) {
   std::optional<SceneSection> details;
   if (detailed) details.emplace(top.section("analysis"));
   const SceneSection& a = detailed ? *details : top;
+  // A parameter of the analysis: from its mapping, or the default when it is named by a word (not
+  // read from the top level, where the key would be accepted as known).
+  const auto parameter = [&](const char* name, double fallback) { return detailed ? a.number(name, fallback) : fallback; };
+  const auto positive_parameter = [&](const char* name, double fallback) {
+    const double value = parameter(name, fallback);
+    if (detailed) require(value > 0.0, a, name, "must be > 0");
+    return value;
+  };
   const std::string key = detailed ? "type" : "analysis";
   const std::string type =
       a.choice(key, {"none", "dam_break", "taylor_green", "hydrostatic", "poiseuille", "tank_drain"}, "none");
@@ -293,13 +306,13 @@ Analysis read_analysis(const SceneSection& top, const Scene& scene) {
   } else if (type == "taylor_green") {
     if (!d.periodic_x || !d.periodic_y || std::abs((d.x_max - d.x_min) - (d.y_max - d.y_min)) > 1e-12)
       a.fail(key, "the Taylor-Green analysis needs a square domain periodic in x and y");
-    analysis = TaylorGreenAnalysis{a.number("U", 1.0), d.x_max - d.x_min};
+    analysis = TaylorGreenAnalysis{positive_parameter("U", 1.0), d.x_max - d.x_min};
   } else if (type == "hydrostatic") {
     if (first.pressure != InitialPressure::hydrostatic) a.fail(key, "the hydrostatic analysis needs a hydrostatic fluid.0");
     analysis = HydrostaticAnalysis{first.surface_y};
   } else if (type == "poiseuille") {
     if (!d.periodic_x) a.fail(key, "the Poiseuille analysis needs a domain periodic in x");
-    analysis = PoiseuilleAnalysis{a.number("y0", column.y0), a.number("y1", column.y1)};
+    analysis = PoiseuilleAnalysis{parameter("y0", column.y0), parameter("y1", column.y1)};
   } else if (type == "tank_drain") {
     const auto layer = std::find_if(scene.outlets.begin(), scene.outlets.end(), [](const Outlet& o) { return o.velocity.has_value(); });
     if (!detailed || layer == scene.outlets.end())
@@ -334,12 +347,12 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
   const double support = kernel_support(o.kernel) * scene.h_over_dp;  // the kernel's reach in dp
   const auto whole = [](const SceneSection& s, const std::string& key, int fallback, int lowest) {
     const int n = s.integer(key, fallback);
-    if (n < lowest) s.fail(key, "must be a whole number >= " + std::to_string(lowest));
+    require(n >= lowest, s, key, "must be a whole number >= " + std::to_string(lowest));
     return n;
   };
   const auto at_least = [](const SceneSection& s, const std::string& key, double fallback, double lowest) {
     const double v = s.number(key, fallback);
-    if (v < lowest) s.fail(key, "must be >= " + std::to_string(lowest) + ", got " + std::to_string(v));
+    require(v >= lowest, s, key, "must be >= " + io::format_double(lowest) + ", got " + io::format_double(v));
     return v;
   };
 
@@ -357,14 +370,14 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
     if (!lj->has("beta")) lj->fail("beta", "is required: the strength beta of (22), a force beta v_max^2 (Monaghan 1994 uses 5 g H for beta v_max^2)");
     r.beta = at_least(*lj, "beta", 0.0, 0.0);
     r.v_max = lj->number("v_max", o.eos.c0 / 10.0);
-    if (!(r.v_max > 0.0)) lj->fail("v_max", "must be > 0");
+    require(r.v_max > 0.0, *lj, "v_max", "must be > 0");
     r.r0_over_dp = lj->number("r0", 1.0);
-    if (!(r.r0_over_dp > 0.0 && r.r0_over_dp < support))
-      lj->fail("r0", "the cut-off (in units of the pair's spacing) must lie in (0, " + std::to_string(support) +
-                         "), inside the kernel's reach, where the neighbour search finds the pairs");
+    require(r.r0_over_dp > 0.0 && r.r0_over_dp < support, *lj, "r0",
+            "the cut-off (in units of the pair's spacing) must lie in (0, the kernel's reach in spacings), where the "
+            "neighbour search finds the pairs; here " + io::format_double(support));
     r.n1 = whole(*lj, "n1", 12, 1);
     r.n2 = whole(*lj, "n2", 6, 1);
-    if (r.n1 <= r.n2) lj->fail("n1", "must be larger than n2, so that the force repels inside r0");
+    require(r.n1 > r.n2, *lj, "n1", "must be larger than n2, so that the force repels inside r0");
     r.fluid_pairs = lj->choice("pairs", {"boundary", "all"}, "boundary") == "all";
     lj->finish();
     o.repulsion = r;
@@ -384,11 +397,11 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
     // (25)'s K: by default the one that gives fluid.0 its h at rest (h_over_dp on a square lattice).
     const double spacing = std::sqrt(lattice_cell_area(1.0, scene.fluids.front().lattice));
     h.K = hs.number("K", scene.h_over_dp / spacing);
-    if (!(h.K > 0.0)) hs.fail("K", "must be > 0");
+    require(h.K > 0.0, hs, "K", "must be > 0");
     h.k = hs.number("k", 1.0);
-    if (!(h.k > 0.0)) hs.fail("k", "must be > 0");
+    require(h.k > 0.0, hs, "k", "must be > 0");
     h.eps = hs.number("eps", 0.5);
-    if (!(h.eps >= 0.0 && h.eps <= 1.0)) hs.fail("eps", "must lie in [0, 1]");
+    require(h.eps >= 0.0 && h.eps <= 1.0, hs, "eps", "must lie in [0, 1]");
     hs.finish();
   } else {
     h.K = scene.h_over_dp / std::sqrt(lattice_cell_area(1.0, scene.fluids.front().lattice));
@@ -410,7 +423,7 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
     s.R = at_least(*sh, "R", s.R, 0.0);
     s.n = whole(*sh, "n", s.n, 1);
     s.max_shift = sh->number("max_shift", s.max_shift);
-    if (!(s.max_shift > 0.0 && s.max_shift <= 0.5)) sh->fail("max_shift", "must lie in (0, 0.5] (in units of the spacing)");
+    require(s.max_shift > 0.0 && s.max_shift <= 0.5, *sh, "max_shift", "must lie in (0, 0.5] (in units of the spacing)");
     sh->finish();
     o.shifting = s;
   }
@@ -426,11 +439,11 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
     if (r.zones.empty() && r.min_neighbours == 0 && r.velocity_gradient == 0.0)
       rf->fail("zones", "refinement needs a criterion: zones, min_neighbours or velocity_gradient");
     r.max_level = whole(*rf, "max_level", 1, 1);
-    if (r.max_level > 8) rf->fail("max_level", "must be at most 8 (each level has 4 times the particles)");
+    require(r.max_level <= 8, *rf, "max_level", "must be at most 8 (each level has 4 times the particles)");
     r.eta = rf->number("eta", r.eta);
-    if (!(r.eta > 0.0 && r.eta < 1.0)) rf->fail("eta", "must lie in (0, 1)");
+    require(r.eta > 0.0 && r.eta < 1.0, *rf, "eta", "must lie in (0, 1)");
     r.alpha = rf->number("alpha", r.alpha);
-    if (!(r.alpha > 0.0 && r.alpha < 1.0)) rf->fail("alpha", "must lie in (0, 1)");
+    require(r.alpha > 0.0 && r.alpha < 1.0, *rf, "alpha", "must lie in (0, 1)");
     r.merge = rf->choice("merge", {"off", "on"}, "off") == "on";
     rf->finish();
     o.refinement = r;
@@ -457,14 +470,14 @@ void read_stability_criteria(const SceneSection& top, Scene& scene) {
   };
   c.max_density_error = positive("max_density_error", c.max_density_error);
   const int penetrations = st.integer("max_wall_penetrations", 0);
-  if (penetrations < 0) st.fail("max_wall_penetrations", "must be >= 0");
+  require(penetrations >= 0, st, "max_wall_penetrations", "must be >= 0");
   c.max_wall_penetrations = static_cast<std::size_t>(penetrations);
   c.max_energy_gain = positive("max_energy_gain", c.max_energy_gain);
   c.clump_distance = positive("clump_distance", c.clump_distance);
-  if (c.clump_distance >= 1.0) st.fail("clump_distance", "must be < 1 (a fraction of the pair's spacing)");
+  require(c.clump_distance < 1.0, st, "clump_distance", "must be < 1 (a fraction of the pair's spacing)");
   c.max_clumped_fraction = positive("max_clumped_fraction", c.max_clumped_fraction);
   c.void_gap = st.number("void_gap", c.void_gap);
-  if (!(c.void_gap > 1.5)) st.fail("void_gap", "must be > 1.5 spacings (a square lattice has empty discs of 1.41)");
+  require(c.void_gap > 1.5, st, "void_gap", "must be > 1.5 spacings (a square lattice has empty discs of 1.41)");
   c.max_void_fraction = positive("max_void_fraction", c.max_void_fraction);
   c.max_kernel_sum_spread = positive("max_kernel_sum_spread", c.max_kernel_sum_spread);
   c.max_density_noise = positive("max_density_noise", c.max_density_noise);
@@ -574,9 +587,9 @@ std::optional<Shape> wall_penetration_region(const Wall& w, double dp) {
 }
 
 Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides) {
+                  const std::vector<std::string>& overrides, KeyCatalogue* keys) {
   YAML::Node root = load_yaml(yaml_text, source_name);
-  SceneSource source{source_name, {}, {}, {}, {}};
+  SceneSource source{source_name, {}, {}, {}, {}, {}};
   for (const std::string& o : overrides) source.overridden.insert(apply_override(root, o));
   source.effective = YAML::Clone(root);
   read_parameters(root, source);
@@ -587,7 +600,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   for (const SceneSection& check : top.sections("checks")) {
     const double value = check.number("positive");
     const std::string message = check.word("message", "");
-    require(value > 0.0, check, "positive", message + ", got " + std::to_string(value));
+    if (!(value > 0.0)) check.fail("positive", message + ", got " + std::to_string(value));  // the author's rule
     check.finish();
   }
 
@@ -796,6 +809,13 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   as_run << YAML::Comment("The scene as run: " + source_name + " with its --set overrides and every default written in") << YAML::Newline
          << shared->effective;
   scene.effective_yaml = std::string(as_run.c_str()) + "\n";
+  if (keys)
+    for (const auto& [path, info] : shared->keys) {
+      KeyInfo& known = (*keys)[path];
+      if (known.takes.empty() || known.takes == "value") known.takes = info.takes;
+      if (known.fallback.empty()) known.fallback = info.fallback;
+      known.rules.insert(info.rules.begin(), info.rules.end());
+    }
   return scene;
 }
 

@@ -94,6 +94,35 @@ std::string SceneSection::derivation(const std::string& key) const {
   return names.empty() ? "" : " (from " + value.Scalar() + names + ")";
 }
 
+namespace {
+// The path with list indices as N: one catalogue entry for walls.0.layers, walls.1.layers, ...
+std::string catalogue_path(const std::string& full) {
+  std::string path;
+  for (std::size_t start = 0; start <= full.size();) {
+    const std::size_t dot = std::min(full.find('.', start), full.size());
+    const std::string part = full.substr(start, dot - start);
+    const bool index = !part.empty() && std::all_of(part.begin(), part.end(), [](unsigned char c) { return std::isdigit(c); });
+    path += (path.empty() ? "" : ".") + (index ? std::string("N") : part);
+    start = dot + 1;
+  }
+  return path;
+}
+}  // namespace
+
+void SceneSection::note(const std::string& key, const std::string& takes, const std::string& fallback) const {
+  const std::string path = catalogue_path(key_path(key));
+  if (path.rfind("parameters.", 0) == 0) return;  // the scene's own names
+  KeyInfo& info = source_->keys[path];
+  if (info.takes.empty()) info.takes = takes;
+  if (info.fallback.empty()) info.fallback = fallback;
+}
+
+void SceneSection::rule(const std::string& key, const std::string& text) const {
+  note(key, "value");
+  // Without the value that broke it: "must be > 0, got -1" states "must be > 0".
+  source_->keys[catalogue_path(key_path(key))].rules.insert(text.substr(0, text.find(", got")));
+}
+
 bool SceneSection::has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
 
 YAML::Node SceneSection::child(const std::string& key) const {
@@ -114,6 +143,7 @@ double SceneSection::scalar_number(const YAML::Node& node, const std::string& ke
 }
 
 double SceneSection::number(const std::string& key) const {
+  note(key, "number");
   if (!has(key)) {
     read_.insert(key);
     fail(key, "is required");
@@ -144,6 +174,7 @@ void SceneSection::record_default(const std::string& key, const YAML::Node& valu
 }
 
 double SceneSection::number(const std::string& key, double fallback) const {
+  note(key, "number", shortest(fallback));
   if (has(key)) return scalar_number(child(key), key);
   read_.insert(key);
   record_default(key, YAML::Node(shortest(fallback)));
@@ -151,12 +182,14 @@ double SceneSection::number(const std::string& key, double fallback) const {
 }
 
 int SceneSection::integer(const std::string& key, int fallback) const {
+  note(key, "whole number", std::to_string(fallback));
   const double value = number(key, fallback);
   if (value != std::floor(value) || std::abs(value) > 1e9) fail(key, "expected a whole number");
   return static_cast<int>(value);
 }
 
 std::string SceneSection::word(const std::string& key, const std::string& fallback) const {
+  note(key, "word", fallback);
   if (!has(key)) {
     read_.insert(key);
     if (!fallback.empty()) record_default(key, YAML::Node(fallback));
@@ -168,6 +201,7 @@ std::string SceneSection::word(const std::string& key, const std::string& fallba
 }
 
 std::vector<std::string> SceneSection::words(const std::string& key, const std::vector<std::string>& fallback) const {
+  note(key, "word or list of words", fallback.empty() ? "" : fallback.front());
   if (!has(key)) {
     read_.insert(key);
     YAML::Node list(YAML::NodeType::Sequence);
@@ -189,6 +223,9 @@ std::vector<std::string> SceneSection::words(const std::string& key, const std::
 
 std::string SceneSection::choice(const std::string& key, std::initializer_list<const char*> choices,
                                  const char* fallback) const {
+  std::string names;
+  for (const char* c : choices) names += (names.empty() ? "one of " : ", ") + std::string(c);
+  note(key, names, fallback);
   const std::string value = word(key, fallback);
   if (std::none_of(choices.begin(), choices.end(), [&](const char* c) { return value == c; })) {
     std::string list;
@@ -199,6 +236,7 @@ std::string SceneSection::choice(const std::string& key, std::initializer_list<c
 }
 
 std::vector<double> SceneSection::number_list(const std::string& key) const {
+  note(key, "list of numbers");
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) return {};
   if (!node.IsSequence()) fail(key, "expected a list of numbers, got " + describe(node));
@@ -208,6 +246,7 @@ std::vector<double> SceneSection::number_list(const std::string& key) const {
 }
 
 std::vector<double> SceneSection::numbers(const std::string& key, std::size_t count) const {
+  note(key, "list of " + std::to_string(count) + " numbers");
   if (!has(key)) {
     read_.insert(key);
     fail(key, "is required (a list of " + std::to_string(count) + " numbers)");
@@ -220,6 +259,9 @@ std::vector<double> SceneSection::numbers(const std::string& key, std::size_t co
 
 Expression SceneSection::expression(const std::string& key, const std::vector<std::string>& variables,
                                     const std::string& fallback) const {
+  std::string of;
+  for (const std::string& v : variables) of += (of.empty() ? " of " : ", ") + v;
+  note(key, "expression" + of, fallback);
   const YAML::Node node = child(key);
   if (node.IsDefined() && !node.IsNull() && !node.IsScalar()) fail(key, "expected an expression, got " + describe(node));
   if ((!node.IsDefined() || node.IsNull()) && !fallback.empty()) record_default(key, YAML::Node(fallback));
@@ -233,6 +275,9 @@ Expression SceneSection::expression(const std::string& key, const std::vector<st
 std::pair<Expression, Expression> SceneSection::expression_pair(const std::string& key,
                                                                 const std::vector<std::string>& variables,
                                                                 const std::string& fallback) const {
+  std::string of;
+  for (const std::string& v : variables) of += (of.empty() ? " of " : ", ") + v;
+  note(key, "[expression, expression]" + of, fallback.empty() ? "" : "[" + fallback + ", " + fallback + "]");
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) {
     Expression e(fallback, source_->parameters, variables);
@@ -254,6 +299,7 @@ std::pair<Expression, Expression> SceneSection::expression_pair(const std::strin
 }
 
 std::vector<Point> SceneSection::points(const std::string& key) const {
+  note(key, "list of points [[x, y], ...]");
   const YAML::Node node = child(key);
   if (!node.IsSequence()) fail(key, "expected a list of points [[x, y], ...], got " + describe(node));
   std::vector<Point> result;
@@ -265,12 +311,14 @@ std::vector<Point> SceneSection::points(const std::string& key) const {
 }
 
 SceneSection SceneSection::section(const std::string& key) const {
+  note(key, "mapping");
   const YAML::Node node = child(key);
   return SceneSection(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map), key_path(key),
                       source_);
 }
 
 std::optional<SceneSection> SceneSection::switchable_section(const std::string& key) const {
+  note(key, "off, on or a mapping of its keys", "off");
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) {
     record_default(key, YAML::Node("off"));
@@ -283,6 +331,7 @@ std::optional<SceneSection> SceneSection::switchable_section(const std::string& 
 }
 
 std::vector<SceneSection> SceneSection::sections(const std::string& key) const {
+  note(key, "list of mappings");
   const YAML::Node node = child(key);
   std::vector<SceneSection> items;
   if (!node.IsDefined() || node.IsNull()) return items;

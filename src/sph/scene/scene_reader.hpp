@@ -27,6 +27,7 @@ struct SceneSource {
   // (Scene::effective_yaml; `sph run` of it reproduces the run).
   mutable YAML::Node effective;
   std::set<std::string> overridden;                       // dotted keys set by --set
+  mutable KeyCatalogue keys;                              // every key read, and how
 };
 
 class SceneSection {
@@ -61,6 +62,9 @@ class SceneSection {
   // Throws for every key of this mapping that was never read.
   void finish() const;
 
+  // Records a rule the key's value must meet (the parser's check states it), for sph keys.
+  void rule(const std::string& key, const std::string& text) const;
+
   // "file:line: 'path.key'" for messages about a key of this section.
   std::string where(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -70,6 +74,8 @@ class SceneSection {
 
  private:
   YAML::Node child(const std::string& key) const;
+  // Records in the catalogue what the key takes and its default (the first reader to ask says).
+  void note(const std::string& key, const std::string& takes, const std::string& fallback = "") const;
   void record_default(const std::string& key, const YAML::Node& value) const;
   double scalar_number(const YAML::Node& node, const std::string& key) const;
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
