@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <new>
 #include <optional>
+#include <stdexcept>
 
 #include "sph/diagnostics/flow_diagnostics.hpp"
 #include "sph/diagnostics/stability_criteria.hpp"
@@ -312,8 +314,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
   // The whole state, for sph resume: written whole or not at all (a temporary file renamed).
   const double checkpoint_every = options.checkpoint_every;
+  std::size_t checkpoints_written = 0;
+  double checkpoint_seconds = 0.0;
   auto write_checkpoint = [&]() {
     if (!options.write_files) return;
+    const Clock::time_point began = Clock::now();
     io::Checkpoint c;
     io::Archive& scene_part = c.part("scene");
     std::string yaml = scene.effective_yaml, source = scene.source;
@@ -335,6 +340,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     pictures.save(c.part("pictures"));
     probe_series->save(c.part("probes"));
     c.write(options.out_dir / checkpoint_file);
+    ++checkpoints_written;
+    checkpoint_seconds += std::chrono::duration<double>(Clock::now() - began).count();
   };
   // The first checkpoint time after t.
   auto next_checkpoint = [&](double t) {
@@ -399,9 +406,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     } catch (const std::exception& output) {
       result.diagnosis += std::string("; its output failed too: ") + output.what();
     }
-  } catch (const std::exception& e) {  // an output that could not be written: the disk full, the folder gone
+  } catch (const std::runtime_error& e) {  // the writers' errors: the disk full, the folder gone
     result.output_failed = true;
     result.diagnosis = std::string("output failed: ") + e.what();
+  } catch (const std::bad_alloc&) {  // what was written stays, and the summary says why it ends here
+    result.diagnosis = "out of memory at t = " + std::to_string(solver.time()) + " s (" + std::to_string(store.size()) + " particles)";
+  } catch (const std::exception& e) {  // a bug: stop with what was written, and say so
+    result.diagnosis = std::string("internal error (please report it): ") + e.what();
   }
   const double wall_seconds = earlier_wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
   if (options.progress) {
@@ -487,6 +498,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["warnings"] = Json::Value(Json::arrayValue);
   for (const std::string& w : warnings) s["warnings"].append(w);
   for (const double t : record_so_far.resumed_at) s["resumed_at"].append(t);
+  if (checkpoints_written > 0) {
+    s["checkpoints"]["written"] = static_cast<Json::UInt64>(checkpoints_written);
+    s["checkpoints"]["seconds"] = checkpoint_seconds;  // writing them, this session
+  }
   st["mass_balance_error"] = mass_balance_error(rows.back(), rows.front());
   s["drained_mass"] = solver.drained_mass();
   s["escaped_mass"] = solver.escaped_mass();
