@@ -16,7 +16,9 @@
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <charconv>
 #include <csignal>
 #include <cstdio>
@@ -98,6 +100,15 @@ int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlag
         std::fprintf(stderr, "sph: %s (%s): %.3g at t = %.4g s, largest %.3g\n", name.c_str(),
                      v["reference"].asCString(), v[name]["final"].asDouble(), v[name]["final_time"].asDouble(),
                      v[name]["max_over_time"].asDouble());
+  }
+  if (s.isMember("time_shares")) {  // the largest first
+    std::vector<std::pair<double, std::string>> shares;
+    for (const std::string& part : s["time_shares"].getMemberNames()) shares.emplace_back(s["time_shares"][part].asDouble(), part);
+    std::sort(shares.rbegin(), shares.rend());
+    std::string line;
+    for (const auto& [share, part] : shares)
+      if (share >= 0.005) line += (line.empty() ? "" : ", ") + part + " " + std::to_string(static_cast<int>(std::lround(100.0 * share))) + " %";
+    std::fprintf(stderr, "sph: time: %s\n", line.c_str());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
   if (result.interrupted) std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());

@@ -71,7 +71,8 @@ class Resume : public ::testing::TestWithParam<Case> {
     ASSERT_EQ(b["resumed_at"].size(), 1u);
     EXPECT_NEAR(b["resumed_at"][0].asDouble(), GetParam().pause_at, 0.002);
     for (Json::Value* s : {&a, &b})
-      for (const char* timing : {"wall_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints"}) s->removeMember(timing);
+      for (const char* timing : {"wall_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints", "time_shares"})
+        s->removeMember(timing);
     EXPECT_EQ(a, b);
     EXPECT_FALSE(fs::exists(resumed / checkpoint_file));  // a finished run has nothing to resume
   }

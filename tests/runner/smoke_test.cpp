@@ -86,6 +86,14 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
     for (const char* plot : {"front.png", "height.png"}) EXPECT_TRUE(std::filesystem::is_regular_file(dir / plot)) << plot;
   }
   EXPECT_FALSE(result.summary.isMember("movie"));  // off unless asked for
+  // Where the time went (issue 12): the step's parts and the output, shares of the wall time.
+  const Json::Value& shares = result.summary["time_shares"];
+  double total = 0.0;
+  for (const std::string& part : shares.getMemberNames()) total += shares[part].asDouble();
+  EXPECT_NEAR(total, 1.0, 0.02) << shares.toStyledString();  // "other" is the rest, so they add up unless timed twice
+  for (const char* part : {"neighbours", "pair_table", "density", "forces", "integrate", "time_step", "shift", "output"})
+    EXPECT_GT(shares[part].asDouble(), 0.0) << part;
+  EXPECT_FALSE(shares.isMember("pilot_density"));  // a part the scene does not run is not listed
   const std::string table = comparison_table({dir, dir});
   EXPECT_NE(table.find("| sph2d_smoke_output | wendland | verlet | 200 | yes |"), std::string::npos) << table;
   compose_pictures({dir, dir}, "pressure_t0.020.png", dir / "both.png");

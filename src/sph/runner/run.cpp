@@ -252,10 +252,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   record_so_far.last_limit = scene.solver.time_step.adaptive ? TimeStepLimit::acoustic : TimeStepLimit::fixed;
   OutputSchedule schedule(scene);
   double earlier_wall_seconds = 0.0;  // before the run was last resumed
+  double output_seconds = 0.0;        // writing rows, frames, pictures and checkpoints
   if (resumed) {
     record_so_far.persist(resumed->part("run"));
     resumed->part("timing").section("timing");
-    resumed->part("timing")(earlier_wall_seconds);
+    resumed->part("timing")(earlier_wall_seconds, solver.profile().seconds, output_seconds);
     schedule.persist(resumed->part("schedule"));
     record_so_far.resumed_at.push_back(solver.time());
     result.stable = !record_so_far.verdict;
@@ -295,7 +296,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     }
   };
   auto draw_pictures = [&]() {
+    const Clock::time_point began = Clock::now();
     for (double t : schedule.pictures_due(solver.time())) pictures.picture(store, t);
+    output_seconds += std::chrono::duration<double>(Clock::now() - began).count();
   };
 
   const bool terminal = options.progress && isatty(STDERR_FILENO);
@@ -306,7 +309,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   Clock::time_point last_progress = start;
   // An output time's row, and what the analysis makes of it: more pictures, or a reason to stop.
   auto record_output = [&]() -> std::optional<std::string> {
+    const Clock::time_point began = Clock::now();
     record();
+    output_seconds += std::chrono::duration<double>(Clock::now() - began).count();
     if (!probe) return std::nullopt;
     std::optional<std::string> done = probe->finished(rows.back().t, rows.back().probe);
     schedule.add_pictures(probe->picture_times());
@@ -331,7 +336,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     record_so_far.persist(c.part("run"));
     double wall_seconds = earlier_wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
     c.part("timing").section("timing");
-    c.part("timing")(wall_seconds);
+    c.part("timing")(wall_seconds, solver.profile().seconds, output_seconds);
     schedule.persist(c.part("schedule"));
     if (vtk) vtk->persist(c.part("vtk"));
     std::uint64_t csv_size = csv->size();
@@ -342,6 +347,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     c.write(options.out_dir / checkpoint_file);
     ++checkpoints_written;
     checkpoint_seconds += std::chrono::duration<double>(Clock::now() - began).count();
+    output_seconds += std::chrono::duration<double>(Clock::now() - began).count();
   };
   // The first checkpoint time after t.
   auto next_checkpoint = [&](double t) {
@@ -498,6 +504,19 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["warnings"] = Json::Value(Json::arrayValue);
   for (const std::string& w : warnings) s["warnings"].append(w);
   for (const double t : record_so_far.resumed_at) s["resumed_at"].append(t);
+  // Where the time went: each part of the steps, the output, and what is left (the loop, the
+  // progress line, the start).
+  if (wall_seconds > 0.0) {
+    Json::Value& shares = s["time_shares"];
+    double accounted = output_seconds;
+    for (std::size_t part = 0; part < StepProfile::count; ++part) {
+      const double seconds = solver.profile().seconds[part];
+      accounted += seconds;
+      if (seconds > 0.0) shares[std::string(StepProfile::names[part])] = seconds / wall_seconds;
+    }
+    shares["output"] = output_seconds / wall_seconds;
+    shares["other"] = std::max(0.0, 1.0 - accounted / wall_seconds);
+  }
   if (checkpoints_written > 0) {
     s["checkpoints"]["written"] = static_cast<Json::UInt64>(checkpoints_written);
     s["checkpoints"]["seconds"] = checkpoint_seconds;  // writing them, this session

@@ -234,6 +234,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
   if (resumed) {
     persist(*resumed);
     search(false);  // neighbours() of the restored particles; a step searches again before it uses them
+    profile_ = StepProfile{};
     return;
   }
   if (refinement_) {
@@ -247,6 +248,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
     }
   }
   scheme_.evaluate_initial_state(store_, *this);
+  profile_ = StepProfile{};  // the profile is of the steps
   if (options_.density == DensityForm::summation)
     std::visit([&](const auto& k) { refuse_summation_on_a_free_surface(k); }, options_.kernel);
 }
@@ -308,13 +310,15 @@ void Solver::search(bool pilot) {
   // walk it forwards. The cell order, not a backend's own search order, keeps runs with
   // different backends bitwise identical.
   if (!sorted_this_step_ && options_.sort_interval > 0 && steps_ % static_cast<std::size_t>(options_.sort_interval) == 0) {
-    const std::vector<double>& h = pilot ? store_.h0 : store_.h;
-    const double h_min = *std::min_element(h.begin(), h.end());  // the linked-cell search's cells
-    sort_by_cell(store_, support_ * h_min, sort_grid_);
+    profile_.time(StepProfile::sort, [&] {
+      const std::vector<double>& h = pilot ? store_.h0 : store_.h;
+      const double h_min = *std::min_element(h.begin(), h.end());  // the linked-cell search's cells
+      sort_by_cell(store_, support_ * h_min, sort_grid_);
+    });
     sorted_this_step_ = true;
   }
-  build_neighbours(pilot);
-  if (!pilot) pair_table_pass_->run(store_, neighbours_);
+  profile_.time(StepProfile::neighbours, [&] { build_neighbours(pilot); });
+  if (!pilot) profile_.time(StepProfile::pair_table, [&] { pair_table_pass_->run(store_, neighbours_); });
 }
 
 void Solver::evaluate(PassGroup group) {
@@ -347,7 +351,8 @@ void Solver::change_particles() {
 }
 
 StepReport Solver::step(double max_dt) {
-  const TimeStepChoice choice = choose_time_step(store_, options_.time_step, options_.eos);
+  TimeStepChoice choice{0.0, TimeStepLimit::fixed};
+  profile_.time(StepProfile::time_step, [&] { choice = choose_time_step(store_, options_.time_step, options_.eos); });
   StepReport report{choice.dt, choice.limit};
   if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
   if (!(report.dt > 0.0) || !std::isfinite(report.dt)) {
@@ -356,10 +361,10 @@ StepReport Solver::step(double max_dt) {
     throw SimulationError(os.str());
   }
   sorted_this_step_ = false;
-  scheme_.step(store_, time_, report.dt, steps_, *this);
+  scheme_.step(store_, time_, report.dt, steps_, *this, profile_);
   time_ += report.dt;
   ++steps_;
-  check_state();
+  profile_.time(StepProfile::check, [&] { check_state(); });
   return report;
 }
 

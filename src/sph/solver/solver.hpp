@@ -179,6 +179,8 @@ class Solver final : private StepServices {
   std::vector<std::string> pass_names() const;
   std::string_view integrator_name() const { return scheme_.name(); }
   std::string_view neighbour_search_name() const { return search_->name(); }
+  // The wall time of each part of the steps so far (a resumed run restores its earlier sessions').
+  StepProfile& profile() { return profile_; }
 
  private:
   Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed);
@@ -226,6 +228,7 @@ class Solver final : private StepServices {
   std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
   std::size_t split_count_ = 0, merge_count_ = 0;
   long double drained_mass_ = 0.0, escaped_mass_ = 0.0;  // wide, as the diagnostics' fluid mass
+  StepProfile profile_;
 };
 
 }  // namespace sph

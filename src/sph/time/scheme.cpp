@@ -192,8 +192,11 @@ void Scheme::persist(io::Archive& archive) {
   archive(previous_dt_, started_);
 }
 
+static_assert(StepProfile::density_rate == StepProfile::pilot_density + static_cast<std::size_t>(PassGroup::density_rate),
+              "StepProfile lists the pass groups in PassGroup's order");
+
 void Scheme::run(std::span<const Stage> stages, ParticleStore& s, double t, double dt, std::size_t step,
-                 StepServices& services) {
+                 StepServices& services, StepProfile& profile) {
   const bool density = options_.continuity, smoothing_length = options_.integrate_smoothing_length;
   const double floor = options_.wall_density_floor;
   double elapsed = 0.0;  // the fraction of dt the drifts have covered, for the boundaries' motion
@@ -202,41 +205,55 @@ void Scheme::run(std::span<const Stage> stages, ParticleStore& s, double t, doub
     elapsed += fraction;
     services.move_boundaries(t0, t + elapsed * dt);
   };
+  const auto integrate = [&](auto&& f) { profile.time(StepProfile::integrate, f); };
   for (const Stage& stage : stages) {
     switch (stage.kind) {
       case StageKind::drift:
-        drift(s, stage.fraction * dt);
-        boundaries_follow(stage.fraction);
+        integrate([&] {
+          drift(s, stage.fraction * dt);
+          boundaries_follow(stage.fraction);
+        });
         break;
-      case StageKind::kick: kick(s, stage.fraction * dt); break;
+      case StageKind::kick: integrate([&] { kick(s, stage.fraction * dt); }); break;
       case StageKind::drift_density:
-        if (smoothing_length)
-          drift_density<true>(s, stage.fraction * dt, floor);
-        else
-          drift_density<false>(s, stage.fraction * dt, floor);
+        integrate([&] {
+          if (smoothing_length)
+            drift_density<true>(s, stage.fraction * dt, floor);
+          else
+            drift_density<false>(s, stage.fraction * dt, floor);
+        });
         break;
       case StageKind::leapfrog_kick:
-        if (!started_) start_half_steps(s, smoothing_length);
-        started_ = true;
-        with_density_flags(density, smoothing_length, [&]<bool kD, bool kH>() {
-          leapfrog_kick<kD, kH>(s, 0.5 * (previous_dt_ + dt), floor);
+        integrate([&] {
+          if (!started_) start_half_steps(s, smoothing_length);
+          started_ = true;
+          with_density_flags(density, smoothing_length, [&]<bool kD, bool kH>() {
+            leapfrog_kick<kD, kH>(s, 0.5 * (previous_dt_ + dt), floor);
+          });
         });
         break;
       case StageKind::leapfrog_drift:
-        leapfrog_drift(s, dt);
-        boundaries_follow(1.0);
+        integrate([&] {
+          leapfrog_drift(s, dt);
+          boundaries_follow(1.0);
+        });
         break;
       case StageKind::leapfrog_predict:
-        with_density_flags(density, smoothing_length, [&]<bool kD, bool kH>() { leapfrog_predict<kD, kH>(s, dt, floor); });
-        previous_dt_ = dt;
+        integrate([&] {
+          with_density_flags(density, smoothing_length, [&]<bool kD, bool kH>() { leapfrog_predict<kD, kH>(s, dt, floor); });
+          previous_dt_ = dt;
+        });
         break;
-      case StageKind::shift: services.shift(dt); break;
+      case StageKind::shift: profile.time(StepProfile::shift, [&] { services.shift(dt); }); break;
       case StageKind::pilot_search: services.search(true); break;
       case StageKind::search: services.search(false); break;
       case StageKind::evaluate:
-        if (stage.interval <= 1 || step % static_cast<std::size_t>(stage.interval) == 0) services.evaluate(stage.group);
+        if (stage.interval <= 1 || step % static_cast<std::size_t>(stage.interval) == 0) {
+          const auto part = static_cast<StepProfile::Part>(StepProfile::pilot_density + static_cast<std::size_t>(stage.group));
+          profile.time(part, [&] { services.evaluate(stage.group); });
+        }
         break;
-      case StageKind::change_particles: services.change_particles(); break;
+      case StageKind::change_particles: profile.time(StepProfile::change_particles, [&] { services.change_particles(); }); break;
     }
   }
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "sph/particles/particle_store.hpp"
+#include "sph/time/step_profile.hpp"
 
 namespace sph {
 
@@ -104,19 +105,25 @@ class Scheme {
   // Allocates the fields the scheme keeps between steps.
   void enable_fields(ParticleStore& store) const;
 
-  // Runs the stages of step number `step` (0, 1, ...) from t over dt.
+  // Runs the stages of step number `step` (0, 1, ...) from t over dt, adding each stage's time to
+  // `profile` (a search's to none: the solver splits it into its parts).
+  void step(ParticleStore& store, double t, double dt, std::size_t step, StepServices& services, StepProfile& profile) {
+    run(stages_, store, t, dt, step, services, profile);
+  }
   void step(ParticleStore& store, double t, double dt, std::size_t step, StepServices& services) {
-    run(stages_, store, t, dt, step, services);
+    StepProfile ignored;
+    run(stages_, store, t, dt, step, services, ignored);
   }
   void evaluate_initial_state(ParticleStore& store, StepServices& services) {
-    run(initial_, store, 0.0, 0.0, 0, services);
+    StepProfile ignored;
+    run(initial_, store, 0.0, 0.0, 0, services, ignored);
   }
   // The memory a step keeps for the next (a checkpoint's part).
   void persist(io::Archive& archive);
 
  private:
   void run(std::span<const Stage> stages, ParticleStore& store, double t, double dt, std::size_t step,
-           StepServices& services);
+           StepServices& services, StepProfile& profile);
   // The stages that bring the neighbours up to date with the state: [AKDE's pilot], [new h], search.
   void append_search(std::vector<Stage>& stages) const;
   std::vector<Stage> leapfrog_stages() const;  // time/leapfrog.cpp
