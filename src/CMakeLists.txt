@@ -42,6 +42,7 @@ add_library(sph2d
   sph/runner/picture_series.cpp
   sph/runner/check.cpp
   sph/runner/output_folder.cpp
+  sph/runner/thread_governor.cpp
   sph/io/file_output.cpp
   sph/io/csv_writer.cpp
   sph/io/json_output.cpp

@@ -53,7 +53,7 @@ std::filesystem::path output_dir(const std::filesystem::path& out, const sph::Sc
 struct RunFlags {
   int threads = 0;
   double disk_budget = std::numeric_limits<double>::infinity();  // [bytes]
-  bool overwrite = false, quiet = false;
+  bool overwrite = false, quiet = false, fixed_threads = false;
   double checkpoint_every = 0.0, stop_at = std::numeric_limits<double>::infinity();
 };
 
@@ -70,6 +70,7 @@ int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlag
   options.checkpoint_every = flags.checkpoint_every;
   options.stop_at = flags.stop_at;
   options.resume = resume;
+  options.adapt_threads = !flags.fixed_threads;
   const sph::RunResult result = sph::run_scene(scene, options);
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
@@ -146,7 +147,9 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "run a scene (a YAML file or a built-in name)");
   run_cmd->add_option("scene", scene, "scene file or built-in scene name (see: sph scenes)")->required();
   run_cmd->add_option("--out", out, "output directory (default: out/<scene name>)");
-  run_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
+  run_cmd->add_option("--threads", flags.threads, "the most OpenMP threads (default: all cores); fewer while fewer are faster")
+      ->check(thread_count);
+  run_cmd->add_flag("--fixed-threads", flags.fixed_threads, "always all --threads, even when fewer would be faster (scaling measurements)");
   run_cmd->add_option("--set", sets, "override a scene key, e.g. --set kernel=cubic --set end_time=0.5");
   run_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB] (default: the free space)")
       ->check(CLI::PositiveNumber);
@@ -164,7 +167,8 @@ int main(int argc, char** argv) {
   std::filesystem::path resume_dir;
   CLI::App* resume_cmd = app.add_subcommand("resume", "continue a run from the checkpoint in its folder");
   resume_cmd->add_option("dir", resume_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
-  resume_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
+  resume_cmd->add_option("--threads", flags.threads, "the most OpenMP threads (default: all cores)")->check(thread_count);
+  resume_cmd->add_flag("--fixed-threads", flags.fixed_threads, "always all --threads");
   resume_cmd->add_flag("--quiet", flags.quiet, "no progress line");
   add_checkpoint_options(resume_cmd);
 

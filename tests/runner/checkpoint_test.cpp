@@ -71,9 +71,10 @@ class Resume : public ::testing::TestWithParam<Case> {
     ASSERT_EQ(b["resumed_at"].size(), 1u);
     EXPECT_NEAR(b["resumed_at"][0].asDouble(), GetParam().pause_at, 0.002);
     for (Json::Value* s : {&a, &b})
-      for (const char* timing : {"wall_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints", "time_shares"})
+      for (const char* timing : {"wall_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints",
+                                 "time_shares", "steps_on_one_thread", "steps_on_all_threads"})
         s->removeMember(timing);
-    EXPECT_EQ(a, b);
+    EXPECT_EQ(a.toStyledString(), b.toStyledString());
     EXPECT_FALSE(fs::exists(resumed / checkpoint_file));  // a finished run has nothing to resume
   }
   fs::path dir_;

@@ -25,6 +25,7 @@
 #include "sph/runner/picture_series.hpp"
 #include "sph/runner/probe_series.hpp"
 #include "sph/runner/report.hpp"
+#include "sph/runner/thread_governor.hpp"
 #include "sph/scene/size_estimate.hpp"
 
 namespace sph {
@@ -302,6 +303,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
 
   const bool terminal = options.progress && isatty(STDERR_FILENO);
+  const int allowed_threads = omp_get_max_threads();
+  ThreadGovernor governor(allowed_threads, options.adapt_threads);
   const Clock::time_point start = Clock::now();
   Row session_start{};
   session_start.t = solver.time();
@@ -371,7 +374,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
         result.diagnosis = "interrupted at t = " + std::to_string(solver.time()) + " s";
         break;
       }
+      const Clock::time_point step_start = Clock::now();
       const StepReport step = solver.step(schedule.next(solver.time()) - solver.time());
+      governor.after_step(std::chrono::duration<double>(Clock::now() - step_start).count(), store.size());
       particle_steps += static_cast<double>(store.size());
       last_dt = step.dt;
       last_limit = step.limit;
@@ -421,6 +426,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     result.diagnosis = std::string("internal error (please report it): ") + e.what();
   }
   const double wall_seconds = earlier_wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
+  omp_set_num_threads(allowed_threads);  // the caller's setting, whatever the governor chose last
   if (options.progress) {
     print_progress(solver, scene, store.size(), last_limit, last_dt, wall_seconds - earlier_wall_seconds, session_start, terminal);
     if (terminal) std::fprintf(stderr, "\n");
@@ -435,7 +441,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   s["sim_time"] = solver.time();
   s["end_time"] = scene.end_time;
   s["wall_seconds"] = wall_seconds;
-  s["threads"] = omp_get_max_threads();
+  s["threads"] = allowed_threads;
+  if (governor.steps_on_one() > 0 && allowed_threads > 1) {  // the governor ran some steps on one thread
+    s["steps_on_one_thread"] = static_cast<Json::UInt64>(governor.steps_on_one());
+    s["steps_on_all_threads"] = static_cast<Json::UInt64>(governor.steps_on_allowed());
+  }
   s["particle_steps_per_second"] = wall_seconds > 0.0 ? particle_steps / wall_seconds : 0.0;
   s["kernel"] = std::string(kernel_name(scene.solver.kernel));
   s["h_over_dp"] = scene.h_over_dp;

@@ -38,6 +38,9 @@ struct RunOptions {
   double stop_at = std::numeric_limits<double>::infinity();
   // Continue the run in out_dir from this checkpoint (read_checkpoint) instead of starting it.
   io::Checkpoint* resume = nullptr;
+  // Use fewer of the OpenMP threads when fewer run the steps faster (a busy machine:
+  // thread_governor.hpp); false: always all of them (scaling measurements).
+  bool adapt_threads = true;
 };
 
 struct RunResult {
