@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs bench/stages_bench.cpp (issue 12's harness: a developed dam-break step at 10^4 - 10^6
+# particles, each kernel, sorted and shuffled, 1 and 2 threads) and writes bench/stages.md.
+# About 40 minutes on the 2-core machine (most of it the shuffled 10^6 cases); run it with nothing
+# else running.
+#   bench/run_stages.sh [BUILD_DIR]   (default: build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+cmake --build "$build" --target stages_bench -j "$(nproc)"
+"$build/bench/stages_bench" --benchmark_out="$build/stages.json" --benchmark_out_format=json
+python3 bench/summarise_stages.py "$build/stages.json" > bench/stages.md
+echo "wrote bench/stages.md"

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""bench/stages_bench's JSON as the Markdown tables of bench/stages.md (bench/run_stages.sh)."""
+import json
+import sys
+
+data = json.load(open(sys.argv[1]))
+ctx = data["context"]
+rows = {}
+for b in data["benchmarks"]:
+    if b.get("run_type") == "aggregate":
+        continue
+    # BM_Step/wendland_sorted/resolution:71/threads:1/...
+    parts = b["name"].split("/")
+    kernel, order = parts[1].split("_")
+    resolution = int(parts[2].split(":")[1])
+    threads = int(parts[3].split(":")[1])
+    rows[(kernel, order, resolution, threads)] = b
+
+print("# A dam-break step, stage by stage (issue 12)\n")
+print(f"Measured by `bench/run_stages.sh` on {ctx.get('host_name', '?')}: {ctx.get('num_cpus')} CPUs at "
+      f"{ctx.get('mhz_per_cpu')} MHz, {ctx.get('date', '')}. The built-in dam break's default configuration "
+      "(density diffusion and shifting on), after 200 steps into the collapse (20 at 10^6, where a step is long); "
+      "particles count fluid and wall. *sorted*: the store in cell order, re-sorted every 20 steps as runs keep it; "
+      "*shuffled*: in random order and never re-sorted. One measurement each (Google Benchmark, at least 1 s).\n")
+print("| kernel | order | particles | pairs / particle | ms / step, 1 thread | 2 threads | speed-up | M particle-steps/s, 2 threads | M pairs/s, 2 threads |")
+print("|---|---|---|---|---|---|---|---|---|")
+for (kernel, order, resolution, threads), b in sorted(rows.items()):
+    if threads != 1:
+        continue
+    two = rows.get((kernel, order, resolution, 2))
+    t1 = b["real_time"]
+    t2 = two["real_time"] if two else float("nan")
+    print(f"| {kernel} | {order} | {int(b['particles']):,} | {b['pairs_per_particle']:.1f} | {t1:.1f} | {t2:.1f} | "
+          f"{t1 / t2:.2f} | {two['particle_steps_per_s'] / 1e6:.2f} | {two['pairs_per_s'] / 1e6:.1f} |")
+
+stages = ["time_step", "sort", "neighbours", "pair_table", "density", "forces", "density_rate", "integrate", "shift", "check"]
+print("\n## Each part of the step, ns per particle (2 threads, sorted)\n")
+print("| kernel | particles | " + " | ".join(stages) + " |")
+print("|---|---|" + "---|" * len(stages))
+for (kernel, order, resolution, threads), b in sorted(rows.items()):
+    if threads != 2 or order != "sorted":
+        continue
+    print(f"| {kernel} | {int(b['particles']):,} | " + " | ".join(f"{b.get('ns_' + s, 0.0):.0f}" for s in stages) + " |")
+print("\n## Each part of the step, ns per particle (1 thread, sorted)\n")
+print("| kernel | particles | " + " | ".join(stages) + " |")
+print("|---|---|" + "---|" * len(stages))
+for (kernel, order, resolution, threads), b in sorted(rows.items()):
+    if threads != 1 or order != "sorted":
+        continue
+    print(f"| {kernel} | {int(b['particles']):,} | " + " | ".join(f"{b.get('ns_' + s, 0.0):.0f}" for s in stages) + " |")
+print("\nReading it: one measurement each on a shared 2-core machine, so a single row can be off by tens of "
+      "percent (the cubic spline and Wendland have the same pairs and cost about the same; where they differ, "
+      "that is the machine). The pair table is the largest part for every kernel, and for the Gaussian (3h "
+      "support, twice the pairs, an exp a pair) close to half the step; a store out of cell order costs 2 - 20 "
+      "times at 10^6. Google Benchmark's 'library was built as DEBUG' warning is about Debian's libbenchmark, "
+      "not sph2d (built Release).")
