@@ -163,9 +163,7 @@ Resumable read_checkpoint(const std::filesystem::path& run_dir) {
     throw io::ArchiveError("the run in '" + run_dir.string() + "' reached its end (summary.json: done): nothing to resume");
   Resumable r;
   r.checkpoint = io::Checkpoint::read(run_dir / checkpoint_file);
-  io::Archive& scene = r.checkpoint.part("scene");
-  scene.section("scene");
-  scene(r.scene_yaml, r.scene_source, r.checkpoint_every, r.time);
+  r.persist(r.checkpoint.part("scene"));
   return r;
 }
 
@@ -328,11 +326,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     if (!options.write_files) return;
     const Clock::time_point began = Clock::now();
     io::Checkpoint c;
-    io::Archive& scene_part = c.part("scene");
-    std::string yaml = scene.effective_yaml, source = scene.source;
-    double every = checkpoint_every, t = solver.time();
-    scene_part.section("scene");
-    scene_part(yaml, source, every, t);
+    Resumable what{{}, scene.effective_yaml, scene.source, checkpoint_every, solver.time()};
+    what.persist(c.part("scene"));
     store.persist(c.part("particles"));
     solver.persist(c.part("solver"));
     if (probe) probe->persist(c.part("analysis"));

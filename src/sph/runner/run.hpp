@@ -61,6 +61,11 @@ struct Resumable {
   std::string scene_yaml, scene_source;
   double checkpoint_every = 0.0;  // the interval the run was given
   double time = 0.0;              // the checkpoint's
+  // The checkpoint's "scene" part: all but the checkpoint itself.
+  void persist(io::Archive& archive) {
+    archive.section("scene");
+    archive(scene_yaml, scene_source, checkpoint_every, time);
+  }
 };
 // Throws io::ArchiveError naming the file when there is no usable checkpoint.
 Resumable read_checkpoint(const std::filesystem::path& run_dir);
