@@ -34,20 +34,19 @@ for (kernel, order, resolution, threads), b in sorted(rows.items()):
           f"{t1 / t2:.2f} | {two['particle_steps_per_s'] / 1e6:.2f} | {two['pairs_per_s'] / 1e6:.1f} |")
 
 stages = ["time_step", "sort", "neighbours", "pair_table", "density", "forces", "density_rate", "integrate", "shift", "check"]
-print("\n## Each part of the step, ns per particle (2 threads, sorted)\n")
-print("| kernel | particles | " + " | ".join(stages) + " |")
-print("|---|---|" + "---|" * len(stages))
-for (kernel, order, resolution, threads), b in sorted(rows.items()):
-    if threads != 2 or order != "sorted":
-        continue
-    print(f"| {kernel} | {int(b['particles']):,} | " + " | ".join(f"{b.get('ns_' + s, 0.0):.0f}" for s in stages) + " |")
-print("\n## Each part of the step, ns per particle (1 thread, sorted)\n")
-print("| kernel | particles | " + " | ".join(stages) + " |")
-print("|---|---|" + "---|" * len(stages))
-for (kernel, order, resolution, threads), b in sorted(rows.items()):
-    if threads != 1 or order != "sorted":
-        continue
-    print(f"| {kernel} | {int(b['particles']):,} | " + " | ".join(f"{b.get('ns_' + s, 0.0):.0f}" for s in stages) + " |")
+
+
+def stage_table(threads_wanted, label):
+    print(f"\n## Each part of the step, ns per particle ({label}, sorted)\n")
+    print("| kernel | particles | " + " | ".join(stages) + " |")
+    print("|---|---|" + "---|" * len(stages))
+    for (kernel, order, resolution, threads), b in sorted(rows.items()):
+        if threads == threads_wanted and order == "sorted":
+            print(f"| {kernel} | {int(b['particles']):,} | " + " | ".join(f"{b.get('ns_' + s, 0.0):.0f}" for s in stages) + " |")
+
+
+stage_table(2, "2 threads")
+stage_table(1, "1 thread")
 print("\nReading it: one measurement each on a shared 2-core machine, so a single row can be off by tens of "
       "percent (the cubic spline and Wendland have the same pairs and cost about the same; where they differ, "
       "that is the machine). The pair table is the largest part for every kernel, and for the Gaussian (3h "
