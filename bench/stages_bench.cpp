@@ -20,10 +20,11 @@ namespace {
 // resolution r gives r x 2r fluid particles: 71 -> 10,082, 224 -> 100,352, 707 -> 999,698.
 int warm_up_steps(long resolution) { return resolution >= 700 ? 20 : 200; }  // into the collapse; fewer where a step is long
 
-void BM_Step(benchmark::State& state, const char* kernel, bool sorted) {
+void BM_Step(benchmark::State& state, const char* kernel, bool sorted, const char* pair_data = "recompute") {
   const long resolution = state.range(0);
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  std::vector<std::string> sets{std::string("kernel=") + kernel, "resolution=" + std::to_string(resolution), "vtk=off"};
+  std::vector<std::string> sets{std::string("kernel=") + kernel, "resolution=" + std::to_string(resolution), "vtk=off",
+                                std::string("pair_data=") + pair_data};
   if (!sorted) sets.emplace_back("sort_interval=0");
   const sph::Scene scene = sph::parse_scene(std::string(sph::find_builtin_scene("dam_break")->yaml), "dam_break", sets);
   sph::BuiltScene built = sph::build_scene(scene);
@@ -58,8 +59,10 @@ void arguments(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK_CAPTURE(BM_Step, wendland_sorted, "wendland", true)->Apply(arguments);
+BENCHMARK_CAPTURE(BM_Step, wendland_sorted_stored, "wendland", true, "store")->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, cubic_sorted, "cubic", true)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, gaussian_sorted, "gaussian", true)->Apply(arguments);
+BENCHMARK_CAPTURE(BM_Step, gaussian_sorted_stored, "gaussian", true, "store")->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, wendland_shuffled, "wendland", false)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, cubic_shuffled, "cubic", false)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, gaussian_shuffled, "gaussian", false)->Apply(arguments);

@@ -19,7 +19,7 @@
 #include "sph/neighbours/brute_force.hpp"
 #include "sph/physics/equation_of_state.hpp"
 #include "sph/physics/momentum.hpp"
-#include "sph/physics/pair_table.hpp"
+#include "sph/physics/pair_geometry.hpp"
 #include "sph/physics/rates.hpp"
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/physics/summation_density.hpp"
@@ -219,10 +219,10 @@ class BruteForcePhysics : public ::testing::Test {
   K kernel{};
   ParticleStore particles = disordered_particles(true);
   NeighbourList neighbours;
-  PairTable table;
+  KernelPairGeometry<K, false> pairs{kernel, {}, rho0};
   void SetUp() override {
     BruteForceSearch().build({particles.x, particles.y, particles.h, K::support}, neighbours);
-    PairTablePass<K, false, true, true>(kernel, {}, rho0, table).run(particles, neighbours);
+    pairs.capture(particles, neighbours, {.W = true, .kernel_ratio = true});
   }
   Reference<K> reference() const { return {kernel, particles}; }
 };
@@ -237,7 +237,7 @@ TYPED_TEST(BruteForcePhysics, DensityAndStrainRates) {
   DensityDiffusion<false> molteni;
   molteni.delta = 0.1;
   molteni.c0 = c0;
-  RatesPass<Continuity, StrainRate, DensityDiffusion<false>>(this->table, {}, {}, molteni).run(s, this->neighbours);
+  RatesPass<Continuity, StrainRate, DensityDiffusion<false>>(this->pairs, {}, {}, molteni).run(s, this->neighbours);
   EXPECT_LT(relative_error(s.drho_dt, this->reference().density_rate(false, 0.1)), tolerance);
   const auto eps = this->reference().strain_rate();
   EXPECT_LT(relative_error(s.eps_xx, eps[0]), tolerance);
@@ -249,13 +249,13 @@ TYPED_TEST(BruteForcePhysics, DensityAndStrainRates) {
   fourtakas.c0 = c0;
   fourtakas.hydrostatic_x = rho0 * g_x / (c0 * c0);
   fourtakas.hydrostatic_y = rho0 * g_y / (c0 * c0);
-  RatesPass<Continuity, DensityDiffusion<true>>(this->table, {}, fourtakas).run(s, this->neighbours);
+  RatesPass<Continuity, DensityDiffusion<true>>(this->pairs, {}, fourtakas).run(s, this->neighbours);
   EXPECT_LT(relative_error(s.drho_dt, this->reference().density_rate(true, 0.1)), tolerance);
 }
 
 TYPED_TEST(BruteForcePhysics, AccelerationWithEveryTerm) {
   ParticleStore& s = this->particles;
-  RatesPass<StrainRate>(this->table, {}).run(s, this->neighbours);
+  RatesPass<StrainRate>(this->pairs, {}).run(s, this->neighbours);
   auto run = [&](auto lj) {
     NewtonianStressForce newtonian;
     newtonian.mu = mu;
@@ -266,7 +266,7 @@ TYPED_TEST(BruteForcePhysics, AccelerationWithEveryTerm) {
     lj.r0_over_dp = lj_r0;
     lj.rho0 = rho0;
     MomentumPass<PressureForce, NewtonianStressForce, ArtificialViscosity, ArtificialPressure, decltype(lj)>(
-        this->table, Vec2{g_x, g_y}, {}, newtonian, viscosity, {}, lj)
+        this->pairs, Vec2{g_x, g_y}, {}, newtonian, viscosity, {}, lj)
         .run(s, this->neighbours);
   };
   run(LennardJonesRepulsion<false>{});
@@ -283,9 +283,9 @@ TYPED_TEST(BruteForcePhysics, SummationAndShepardDensity) {
   ParticleStore& s = this->particles;
   const std::vector<double> shepard = this->reference().shepard_density();
   const std::vector<double> summation = this->reference().summation_density();
-  ShepardFilterPass<TypeParam>(this->kernel, this->table).run(s, this->neighbours);
+  ShepardFilterPass<TypeParam>(this->kernel, this->pairs).run(s, this->neighbours);
   EXPECT_LT(relative_error(s.rho, shepard), tolerance);
-  SummationDensityPass<TypeParam>(this->kernel, this->table, rho0).run(s, this->neighbours);
+  SummationDensityPass<TypeParam>(this->kernel, this->pairs, rho0).run(s, this->neighbours);
   EXPECT_LT(relative_error(s.rho, summation), tolerance);
 }
 
@@ -303,10 +303,10 @@ template <class Term, class K>
 std::array<double, 3> total_force(Term term) {
   ParticleStore s = disordered_particles(false);
   NeighbourList list;
-  PairTable table;
+  KernelPairGeometry<K, false> pairs(K{}, {}, rho0);
   BruteForceSearch().build({s.x, s.y, s.h, K::support}, list);
-  PairTablePass<K, false, false, true>(K{}, {}, rho0, table).run(s, list);
-  MomentumPass<Term>(table, Vec2{}, std::move(term)).run(s, list);
+  pairs.capture(s, list, {.kernel_ratio = true});
+  MomentumPass<Term>(pairs, Vec2{}, std::move(term)).run(s, list);
   double fx = 0.0, fy = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     fx += s.m[i] * s.ax[i];
@@ -333,13 +333,13 @@ TYPED_TEST(BruteForcePhysics, PairwiseForcesConserveMomentum) {
 TYPED_TEST(BruteForcePhysics, DensityDiffusionConservesTheVolumeWeightedDensity) {
   ParticleStore s = disordered_particles(false);
   NeighbourList list;
-  PairTable pairs;
+  KernelPairGeometry<TypeParam, false> geometry(TypeParam{}, {}, rho0);
   BruteForceSearch().build({s.x, s.y, s.h, TypeParam::support}, list);
-  PairTablePass<TypeParam, false, false, false>(TypeParam{}, {}, rho0, pairs).run(s, list);
+  geometry.capture(s, list, {});
   auto check = [&](auto term) {
     term.delta = 0.1;
     term.c0 = c0;
-    RatesPass<decltype(term)>(pairs, term).run(s, list);
+    RatesPass<decltype(term)>(geometry, term).run(s, list);
     double total = 0.0, scale = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i) {
       total += s.m[i] / s.rho[i] * s.drho_dt[i];

@@ -10,7 +10,7 @@
 #include "sph/kernels/kernels.hpp"
 #include "sph/neighbours/linked_cells.hpp"
 #include "sph/physics/momentum.hpp"
-#include "sph/physics/pair_table.hpp"
+#include "sph/physics/pair_geometry.hpp"
 #include "sph/physics/rates.hpp"
 #include "sph/physics/terms/continuity.hpp"
 #include "sph/physics/terms/newtonian_stress.hpp"
@@ -72,9 +72,9 @@ TYPED_TEST(RatesTest, LinearVelocityGivesExactLatticeGradient) {
   const TypeParam kernel{};
   const double h = 1.3 * dp;
   LinearFlowLattice<TypeParam> lattice(h);
-  PairTable table;
-  PairTablePass<TypeParam, false, false, false>(kernel, {}, rho0, table).run(lattice.store, lattice.list);
-  RatesPass<Continuity, StrainRate> pass(table, Continuity{}, StrainRate{});
+  KernelPairGeometry<TypeParam, false> pairs(kernel, {}, rho0);
+  pairs.capture(lattice.store, lattice.list, {});
+  RatesPass<Continuity, StrainRate> pass(pairs, Continuity{}, StrainRate{});
   pass.run(lattice.store, lattice.list);
   const double m = lattice.moment(kernel);
   EXPECT_NEAR(m, 1.0, moment_bound<TypeParam>());
@@ -99,9 +99,9 @@ TYPED_TEST(RatesTest, LinearPressureGivesExactLatticeAcceleration) {
   s.enable(OptionalField::acceleration);
   const double P0 = 5.0e4, bx = -3.0e3, by = 1.1e4;
   for (std::size_t i = 0; i < s.size(); ++i) s.p[i] = P0 + bx * s.x[i] + by * s.y[i];
-  PairTable table;
-  PairTablePass<TypeParam, false, false, false>(kernel, {}, rho0, table).run(s, lattice.list);
-  MomentumPass<PressureForce> pass(table, Vec2{}, PressureForce{});
+  KernelPairGeometry<TypeParam, false> pairs(kernel, {}, rho0);
+  pairs.capture(s, lattice.list, {});
+  MomentumPass<PressureForce> pass(pairs, Vec2{}, PressureForce{});
   pass.run(s, lattice.list);
   const double m = lattice.moment(kernel);
   const std::size_t c = lattice.centre;

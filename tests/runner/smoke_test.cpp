@@ -91,7 +91,7 @@ TEST(RunOutput, WritesSeriesTableSummaryPicturesAndComparison) {
   double total = 0.0;
   for (const std::string& part : shares.getMemberNames()) total += shares[part].asDouble();
   EXPECT_NEAR(total, 1.0, 0.02) << shares.toStyledString();  // "other" is the rest, so they add up unless timed twice
-  for (const char* part : {"neighbours", "pair_table", "density", "forces", "integrate", "time_step", "shift", "output"})
+  for (const char* part : {"neighbours", "pair_state", "density", "forces", "integrate", "time_step", "shift", "output"})
     EXPECT_GT(shares[part].asDouble(), 0.0) << part;
   EXPECT_FALSE(shares.isMember("pilot_density"));  // a part the scene does not run is not listed
   const std::string table = comparison_table({dir, dir});

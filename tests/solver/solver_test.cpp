@@ -161,6 +161,30 @@ TEST(Solver, SameRunOnOneAndTwoThreads) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
+// The pairs' kernel values recomputed by every pass or stored by the search are the same numbers
+// (pair_geometry.hpp): the runs are bitwise identical, with every method on (AKDE's unequal h,
+// the kernel ratio of artificial pressure and tensile shifting), on a periodic scene, and for
+// each kernel.
+TEST(Solver, StoredAndRecomputedPairsGiveBitwiseTheSameRun) {
+  auto run = [](std::string_view yaml, std::vector<std::string> sets, const char* pair_data) {
+    sets.push_back(std::string("pair_data=") + pair_data);
+    Scene scene = parse_scene(std::string(yaml), "scene", sets);
+    BuiltScene built = build_scene(scene);
+    Solver solver(built.particles, built.solver);
+    for (int k = 0; k < 40; ++k) solver.step();
+    return built.particles;
+  };
+  const std::string_view dam_break = find_builtin_scene("dam_break")->yaml, vortex = find_builtin_scene("taylor_green")->yaml;
+  std::vector<std::pair<std::string_view, std::vector<std::string>>> cases = {{dam_break, every_method}, {vortex, {}}};
+  for (const char* kernel : {"gaussian", "cubic", "liq"}) cases.push_back({dam_break, {std::string("kernel=") + kernel}});
+  for (const auto& [yaml, sets] : cases) {
+    const ParticleStore recomputed = run(yaml, sets, "recompute"), stored = run(yaml, sets, "store");
+    EXPECT_TRUE(recomputed.x == stored.x && recomputed.y == stored.y && recomputed.vx == stored.vx &&
+                recomputed.vy == stored.vy && recomputed.rho == stored.rho && recomputed.h == stored.h)
+        << (sets.empty() ? "taylor_green" : sets.front());
+  }
+}
+
 // The step loop allocates nothing once its buffers have grown (the first steps and the first sort
 // by cell size them), on a team of two threads, also with every stability method on.
 TEST(Solver, StepsAllocateNothingOnceWarm) {
@@ -185,16 +209,16 @@ TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {
   };
   const std::string tank = hydrostatic_scene(0.05), vortex(find_builtin_scene("taylor_green")->yaml);
   using V = std::vector<std::string>;
-  EXPECT_EQ(passes(tank, {}), (V{"search: pair_table", "density: rates(continuity, strain_rate)", "forces: tait_pressure",
+  EXPECT_EQ(passes(tank, {}), (V{"density: rates(continuity, strain_rate)", "forces: tait_pressure",
                                  "forces: momentum(pressure, newtonian_stress)", "density_rate: rates(continuity)"}));
-  EXPECT_EQ(passes(tank, {"viscosity=0"}), (V{"search: pair_table", "density: rates(continuity)", "forces: tait_pressure",
+  EXPECT_EQ(passes(tank, {"viscosity=0"}), (V{"density: rates(continuity)", "forces: tait_pressure",
                                              "forces: momentum(pressure)", "density_rate: rates(continuity)"}));
   EXPECT_EQ(passes(tank, {"viscosity=0", "integrator=leapfrog"}),
-            (V{"search: pair_table", "density: rates(continuity)", "forces: tait_pressure", "forces: momentum(pressure)"}));
+            (V{"density: rates(continuity)", "forces: tait_pressure", "forces: momentum(pressure)"}));
   EXPECT_EQ(passes(vortex, {"viscosity=0", "density=summation"}),
-            (V{"search: pair_table(W)", "density: summation_density", "forces: tait_pressure", "forces: momentum(pressure)"}));
+            (V{"density: summation_density", "forces: tait_pressure", "forces: momentum(pressure)"}));
   EXPECT_EQ(passes(vortex, {"density=summation", "artificial_viscosity=0.01"}),
-            (V{"search: pair_table(W)", "density: summation_density", "density: rates(strain_rate)", "forces: tait_pressure",
+            (V{"density: summation_density", "density: rates(strain_rate)", "forces: tait_pressure",
                "forces: momentum(pressure, newtonian_stress, artificial_viscosity)"}));
 }
 

@@ -26,15 +26,18 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   double xa = s_min, xb = -s_min, ya = s_min, yb = -s_min;
   for (std::size_t i = 0; i < n; ++i) {
     const double spacing = particle_spacing(s.m[i], rho0);
-    if (s.kind[i] == ParticleKind::fluid) s_min = std::min(s_min, spacing);
     s_max = std::max(s_max, spacing);
+    if (s.kind[i] != ParticleKind::fluid) continue;
+    s_min = std::min(s_min, spacing);
     xa = std::min(xa, s.x[i]), xb = std::max(xb, s.x[i]), ya = std::min(ya, s.y[i]), yb = std::max(yb, s.y[i]);
   }
   if (!std::isfinite(s_min)) return map;
 
-  // Cells of half the finest spacing, coarser if the grid would pass 1.6e7 cells (a tiny daughter
-  // in a huge domain, a splash far above the tank: voids smaller than a cell then go unseen); a
-  // periodic axis spans its length [origin, origin + length) exactly.
+  // Cells of half the finest spacing over the fluid and a margin round it, coarser if the grid
+  // would pass 1.6e7 cells (a tiny daughter in a huge domain, a splash far above the tank: voids
+  // smaller than a cell then go unseen); a periodic axis spans its length [origin, origin +
+  // length) exactly. Walls beyond the margin cannot enclose what the margin's free cells do not
+  // already reach (10 B a cell: the tank's empty upper part would cost ~400 B a particle).
   const double margin = gap * s_max + 2.0 * s_min;
   const bool wrap_x = periodicity.lx > 0.0, wrap_y = periodicity.ly > 0.0;
   const double x0 = wrap_x ? x_origin : xa - margin, y0 = wrap_y ? y_origin : ya - margin;

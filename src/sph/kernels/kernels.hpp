@@ -4,6 +4,8 @@
 //   W(r, h)          kernel value [1/m^2]
 //   grad_factor(r,h) (dW/dr) / r, so that grad_i W_ij = grad_factor * (x_i - x_j)   (eq. 13)
 //   norm(h)          the 2D normalisation constant alpha_d
+// W and grad_factor also take 1/h (InverseSmoothingLength): the pair loops know it without a
+// division, and a division is the dearest operation of a polynomial kernel (pair_geometry.hpp).
 // Every kernel integrates to 1 over the plane (tests/kernels_test.cpp checks it), except the
 // truncated Gaussian, which misses exp(-support^2) of its mass (stated below and tested).
 
@@ -14,6 +16,10 @@
 
 namespace sph {
 
+struct InverseSmoothingLength {
+  double value;  // 1/h [1/m]
+};
+
 // Gaussian (14): W = exp(-q^2) / (pi h^2), q = r/h, truncated at q = 3.
 // The truncation loses exp(-9) = 1.234e-4 of the unit integral; we do not renormalise, so that W is
 // the paper's kernel inside the support (the jump W(3h) = 3.9e-5 W(0) is below that error).
@@ -23,12 +29,17 @@ struct Gaussian {
   static constexpr double truncation_mass_loss = 1.2340980408667956e-4;  // exp(-9)
 
   static double norm(double h) { return 1.0 / (std::numbers::pi * h * h); }
-  double W(double r, double h) const {
-    const double q = r / h;
-    return q < support ? norm(h) * std::exp(-q * q) : 0.0;
+  double W(double r, double h) const { return W(r, InverseSmoothingLength{1.0 / h}); }
+  double W(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = r * ih;
+    return q < support ? std::numbers::inv_pi * ih * ih * std::exp(-q * q) : 0.0;
   }
   // dW/dr = -2 q / h * W  =>  (dW/dr)/r = -2 W / h^2
-  double grad_factor(double r, double h) const { return -2.0 * W(r, h) / (h * h); }
+  double grad_factor(double r, double h) const { return grad_factor(r, InverseSmoothingLength{1.0 / h}); }
+  double grad_factor(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value;
+    return -2.0 * ih * ih * W(r, inverse);
+  }
 };
 
 // Cubic B-spline (15): alpha_d (2/3 - q^2 + q^3/2) for q < 1, alpha_d (2 - q)^3 / 6 for q < 2,
@@ -37,20 +48,23 @@ struct CubicSpline {
   static constexpr std::string_view name = "cubic";
   static constexpr double support = 2.0;
 
-  static double norm(double h) { return 15.0 / (7.0 * std::numbers::pi * h * h); }
-  double W(double r, double h) const {
-    const double q = r / h;
-    if (q < 1.0) return norm(h) * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+  static constexpr double norm_h2 = 15.0 / (7.0 * std::numbers::pi);  // alpha_d h^2
+  static double norm(double h) { return norm_h2 / (h * h); }
+  double W(double r, double h) const { return W(r, InverseSmoothingLength{1.0 / h}); }
+  double W(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = r * ih, alpha = norm_h2 * ih * ih;
+    if (q < 1.0) return alpha * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
-      return norm(h) * t * t * t / 6.0;
+      return alpha * t * t * t * (1.0 / 6.0);
     }
     return 0.0;
   }
   // dW/dq = -2q + 3q^2/2 (q < 1), -(2-q)^2/2 (q < 2); (dW/dr)/r = alpha_d/h^2 * (dW/dq)/q.
-  double grad_factor(double r, double h) const {
-    const double q = r / h;
-    const double a = norm(h) / (h * h);
+  double grad_factor(double r, double h) const { return grad_factor(r, InverseSmoothingLength{1.0 / h}); }
+  double grad_factor(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = r * ih;
+    const double a = norm_h2 * ih * ih * ih * ih;
     if (q < 1.0) return a * (-2.0 + 1.5 * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
@@ -66,20 +80,23 @@ struct WendlandC2 {
   static constexpr std::string_view name = "wendland";
   static constexpr double support = 2.0;
 
-  static double norm(double h) { return 7.0 / (4.0 * std::numbers::pi * h * h); }
-  double W(double r, double h) const {
-    const double q = r / h;
+  static constexpr double norm_h2 = 7.0 / (4.0 * std::numbers::pi);  // alpha_d h^2
+  static double norm(double h) { return norm_h2 / (h * h); }
+  double W(double r, double h) const { return W(r, InverseSmoothingLength{1.0 / h}); }
+  double W(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = r * ih;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     const double t2 = t * t;
-    return norm(h) * t2 * t2 * (2.0 * q + 1.0);
+    return norm_h2 * ih * ih * t2 * t2 * (2.0 * q + 1.0);
   }
   // dW/dq = -5 q (1 - q/2)^3 alpha_d  =>  (dW/dr)/r = -5 alpha_d (1 - q/2)^3 / h^2.
-  double grad_factor(double r, double h) const {
-    const double q = r / h;
+  double grad_factor(double r, double h) const { return grad_factor(r, InverseSmoothingLength{1.0 / h}); }
+  double grad_factor(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = r * ih;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    return -5.0 * norm(h) * t * t * t / (h * h);
+    return -5.0 * norm_h2 * ih * ih * ih * ih * t * t * t;
   }
 };
 
@@ -99,15 +116,17 @@ class LinearQuartic {
 
   double x_s() const { return x_s_; }
   double norm(double h) const { return N_ / (4.0 * h * h); }
-  double W(double r, double h) const {
-    const double q = r / (2.0 * h);
-    if (q < x_s_) return norm(h) * (F_ - q);
-    if (q < 1.0) return norm(h) * ((((A_ * q + B_) * q + C_) * q + D_) * q + E_);
+  double W(double r, double h) const { return W(r, InverseSmoothingLength{1.0 / h}); }
+  double W(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = 0.5 * r * ih, norm = 0.25 * N_ * ih * ih;
+    if (q < x_s_) return norm * (F_ - q);
+    if (q < 1.0) return norm * ((((A_ * q + B_) * q + C_) * q + D_) * q + E_);
     return 0.0;
   }
   // (dW/dr)/r = N / (2h)^4 * w_r'(q) / q. At r = 0 the direction is undefined; we return 0.
-  double grad_factor(double r, double h) const {
-    const double H = 2.0 * h, q = r / H;
+  double grad_factor(double r, double h) const { return grad_factor(r, InverseSmoothingLength{1.0 / h}); }
+  double grad_factor(double r, InverseSmoothingLength inverse) const {
+    const double ih = inverse.value, q = 0.5 * r * ih;
     double dw;
     if (q <= 0.0) return 0.0;
     if (q < x_s_)
@@ -116,7 +135,8 @@ class LinearQuartic {
       dw = ((4.0 * A_ * q + 3.0 * B_) * q + 2.0 * C_) * q + D_;
     else
       return 0.0;
-    return norm(h) * dw / (q * H * H);
+    const double ih2 = ih * ih;
+    return 0.0625 * N_ * ih2 * ih2 * dw / q;
   }
 
   // The polynomial coefficients of (23), for tests.

@@ -16,12 +16,13 @@ namespace sph {
 template <class... Terms>
 class MomentumPass final : public Pass {
   static_assert(sizeof...(Terms) > 0);
+  static constexpr PairColumns kColumns = (Terms::columns | ... | PairColumns{});
 
  public:
-  MomentumPass(const PairTable& table, Vec2 gravity, Terms... terms)
-      : table_(table), gravity_(gravity), terms_(std::move(terms)...), name_(pass_name<Terms...>("momentum")) {}
+  MomentumPass(const PairGeometry& pairs, Vec2 gravity, Terms... terms)
+      : pairs_(pairs), gravity_(gravity), terms_(std::move(terms)...), name_(pass_name<Terms...>("momentum")) {}
   std::string_view name() const override { return name_; }
-  PairColumns columns() const override { return (Terms::columns | ... | PairColumns{}); }
+  PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t n = s.size();
     std::apply([&](auto&... term) { (term.resize(n), ...); }, terms_);
@@ -32,8 +33,8 @@ class MomentumPass final : public Pass {
         return;
       }
       Vec2 a;
-      for_each_pair(table_, list, i, [&](const Pair& p) {
-        std::apply([&](const auto&... term) { (term.add(s, table_, p, a), ...); }, terms_);
+      for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
+        std::apply([&](const auto&... term) { (term.add(s, p, a), ...); }, terms_);
       });
       s.ax[i] = a.x + gravity_.x;
       s.ay[i] = a.y + gravity_.y;
@@ -41,7 +42,7 @@ class MomentumPass final : public Pass {
   }
 
  private:
-  const PairTable& table_;
+  const PairGeometry& pairs_;
   Vec2 gravity_;
   std::tuple<Terms...> terms_;
   std::string name_;

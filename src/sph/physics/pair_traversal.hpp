@@ -1,13 +1,14 @@
 #pragma once
-// The pair data of one evaluation and the one traversal over it. The search computes, for every
-// pair of the neighbour list, the separation x_i - x_j (the minimum image across periodic axes)
-// and the kernel's gradient factor (dW/dr)/r at h_ij = (h_i + h_j)/2, so that
-// grad_i W_ij = F (x_i - x_j), and the kernel columns that the scene's terms ask for; the passes
-// are pure pair functions over that table. h_ij is the symmetric mean, so grad_i W_ij =
-// -grad_j W_ji exactly and every pairwise term below conserves momentum (Hernquist & Katz 1989
-// average the two kernels instead; the mean h is what the neighbour criterion uses too). Lists
-// are full, so every pass gathers into particle i only: no atomics, and sums are deterministic on
-// any thread count.
+// The pair data of one evaluation and the one traversal over it. For every pair of the neighbour
+// list the passes see the separation x_i - x_j (the minimum image across periodic axes) and the
+// kernel's gradient factor (dW/dr)/r at h_ij = (h_i + h_j)/2, so that grad_i W_ij = F (x_i - x_j),
+// and the kernel columns that the pass asks for, from the positions and h of the search
+// (pair_geometry.hpp): recomputed by each pass, or their kernel values stored by the search.
+// h_ij is the
+// symmetric mean, so grad_i W_ij = -grad_j W_ji exactly and every pairwise term below conserves
+// momentum (Hernquist & Katz 1989 average the two kernels instead; the mean h is what the
+// neighbour criterion uses too). Lists are full, so every pass gathers into particle i only: no
+// atomics, and sums are deterministic on any thread count.
 
 #include <cmath>
 #include <cstddef>
@@ -16,6 +17,7 @@
 
 #include "sph/neighbours/neighbour_list.hpp"
 #include "sph/particles/parallel.hpp"
+#include "sph/particles/particle_store.hpp"
 
 namespace sph {
 
@@ -24,30 +26,56 @@ struct PairColumns {
   bool W = false;             // W_ij (summation density, the Shepard filter)
   bool kernel_ratio = false;  // f_ij = W(r_ij) / W(dp_ij) of (20) (artificial pressure, shifting)
 
-  PairColumns operator|(PairColumns o) const { return {W || o.W, kernel_ratio || o.kernel_ratio}; }
+  constexpr PairColumns operator|(PairColumns o) const { return {W || o.W, kernel_ratio || o.kernel_ratio}; }
 };
 
-struct PairTable {
-  std::vector<double> dx, dy;         // x_i - x_j, by pair in the list's order
-  std::vector<double> grad_factor;    // (dW/dr)/r
-  std::vector<double> W;              // W_ij, when a term asks for it
-  std::vector<double> kernel_ratio;   // W(r_ij, h_ij) / W(dp_ij, h_ij), when a term asks for it
-};
+// Whether the pairs' kernel values are recomputed by every pass that reads them or evaluated once
+// by the search and stored (pair_geometry.hpp).
+enum class PairData { recompute, store };
 
 // One neighbour j of particle i as a pair function sees it.
 struct Pair {
   std::size_t i, j;
-  std::size_t k;  // the pair's entry in the table's columns
-  double dx, dy;  // x_i - x_j
-  double F;       // (dW/dr)/r: grad_i W_ij = F (dx, dy)
+  double dx, dy;        // x_i - x_j
+  double F;             // (dW/dr)/r: grad_i W_ij = F (dx, dy)
+  double W;             // W_ij, when the pass asked for it
+  double kernel_ratio;  // W(r_ij, h_ij) / W(dp_ij, h_ij), when the pass asked for it
   double r2() const { return dx * dx + dy * dy; }
 };
 
-// Calls pair(Pair) for every neighbour j of particle i.
+// Computes the pairs of one particle at the state of the last search: every pass of an
+// evaluation sees the same pairs, also those that run after a drift (Verlet's second density
+// half, shifting), as the schemes are written (time/verlet.cpp).
+class PairGeometry {
+ public:
+  virtual ~PairGeometry() = default;
+  // At each search, after the store is sorted: keeps the positions and h the pairs are taken at,
+  // and the particles' spacings when a pass reads the kernel ratio.
+  virtual void capture(const ParticleStore& store, const NeighbourList& list, PairColumns columns) = 0;
+  // Writes the pairs of particle i, in the list's order, with the columns asked for.
+  virtual void pairs_of(std::size_t i, const NeighbourList& list, PairColumns columns, Pair* pairs) const = 0;
+};
+
+// Calls pair(Pair) for every neighbour j of particle i. One call of the geometry a particle (the
+// kernel is its template argument, so its loop is compiled for it) fills a buffer on the stack
+// that stays in L1 while the pass reads it; a longer list than it holds (a clump) takes the heap.
+// The buffer is page-aligned: at a random offset (the stack's, set per process) its stores and the
+// loads of the particles' fields collided in their low 12 address bits (4K aliasing) in some runs,
+// and a step took 1.4 - 1.9 times as long (13.5k particles: 14.4 - 27.3 ms; aligned 13.3 - 14.8).
 template <class PairFunction>
-inline void for_each_pair(const PairTable& t, const NeighbourList& list, std::size_t i, PairFunction&& pair) {
-  const std::size_t end = list.offsets[i + 1];
-  for (std::size_t k = list.offsets[i]; k < end; ++k) pair(Pair{i, list.indices[k], k, t.dx[k], t.dy[k], t.grad_factor[k]});
+inline void for_each_pair(const PairGeometry& geometry, const NeighbourList& list, std::size_t i, PairColumns columns,
+                          PairFunction&& pair) {
+  constexpr std::size_t on_stack = 256;
+  const std::size_t count = list.offsets[i + 1] - list.offsets[i];
+  if (count <= on_stack) {
+    alignas(4096) Pair pairs[on_stack];  // left uninitialised: pairs_of writes the first count
+    geometry.pairs_of(i, list, columns, pairs);
+    for (std::size_t k = 0; k < count; ++k) pair(pairs[k]);
+  } else {
+    std::vector<Pair> pairs(count);
+    geometry.pairs_of(i, list, columns, pairs.data());
+    for (const Pair& p : pairs) pair(p);
+  }
 }
 
 }  // namespace sph

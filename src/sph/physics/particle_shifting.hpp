@@ -49,9 +49,10 @@ class LindShifting final : public ParticleShifting {
  public:
   static constexpr double interior_lambda = 0.75, splash_lambda = 0.2;
 
-  LindShifting(const PairTable& table, ShiftingOptions options, double rho0)
-      : table_(table), o_(options), rho0_(rho0) {}
-  PairColumns columns() const override { return {.kernel_ratio = kTensile}; }
+  LindShifting(const PairGeometry& pairs, ShiftingOptions options, double rho0)
+      : pairs_(pairs), o_(options), rho0_(rho0) {}
+  static constexpr PairColumns kColumns{.kernel_ratio = kTensile};
+  PairColumns columns() const override { return kColumns; }
 
   void apply(ParticleStore& s, const NeighbourList& list, double dt) override {
     const std::size_t n = s.size();
@@ -84,13 +85,13 @@ class LindShifting final : public ParticleShifting {
     Eigen::Matrix<double, 2, 3> differences = Eigen::Matrix<double, 2, 3>::Zero();  // sum V_j (phi_j - phi_i) grad W
     Eigen::Vector2d grad_c = Eigen::Vector2d::Zero(), grad_c_tensile = Eigen::Vector2d::Zero();
     const Eigen::Vector3d phi_i(s.rho[i], s.vx[i], s.vy[i]);
-    for_each_pair(table_, list, i, [&](const Pair& p) {
+    for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
       const Eigen::Vector2d x(p.dx, p.dy);
       const Eigen::Vector2d grad_w = p.F * x;
       const double V = volume_[p.j];
       B -= V * p.F * x * x.transpose();  // x_ji (x) grad W = -F x_ij x_ij^T
       grad_c += V * grad_w;
-      if constexpr (kTensile) grad_c_tensile += V * (1.0 + o_.R * integer_power(table_.kernel_ratio[p.k], o_.n)) * grad_w;
+      if constexpr (kTensile) grad_c_tensile += V * (1.0 + o_.R * integer_power(p.kernel_ratio, o_.n)) * grad_w;
       differences += V * grad_w * (Eigen::Vector3d(s.rho[p.j], s.vx[p.j], s.vy[p.j]) - phi_i).transpose();
     });
     if constexpr (!kTensile) grad_c_tensile = grad_c;
@@ -113,7 +114,7 @@ class LindShifting final : public ParticleShifting {
     return shift;
   }
 
-  const PairTable& table_;
+  const PairGeometry& pairs_;
   ShiftingOptions o_;
   double rho0_;
   std::vector<double> volume_;

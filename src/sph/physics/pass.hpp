@@ -16,7 +16,7 @@ class Pass {
   virtual ~Pass() = default;
   virtual std::string_view name() const = 0;
   virtual void run(ParticleStore& store, const NeighbourList& neighbours) = 0;
-  // The kernel columns of the pair table the pass reads; the search computes their union.
+  // The kernel columns the pass reads from its pairs; the search keeps what their union needs.
   virtual PairColumns columns() const { return {}; }
 };
 

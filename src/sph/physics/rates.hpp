@@ -17,12 +17,13 @@ template <class... Terms>
 class RatesPass final : public Pass {
   static_assert(sizeof...(Terms) > 0, "a rates pass with nothing to compute");
   static constexpr bool kDensityRate = ((Terms::output == RateOutput::density_rate) || ...);
+  static constexpr PairColumns kColumns = (Terms::columns | ... | PairColumns{});
 
  public:
-  explicit RatesPass(const PairTable& table, Terms... terms)
-      : table_(table), terms_(std::move(terms)...), name_(pass_name<Terms...>("rates")) {}
+  explicit RatesPass(const PairGeometry& pairs, Terms... terms)
+      : pairs_(pairs), terms_(std::move(terms)...), name_(pass_name<Terms...>("rates")) {}
   std::string_view name() const override { return name_; }
-  PairColumns columns() const override { return (Terms::columns | ... | PairColumns{}); }
+  PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t n = s.size();
     std::apply([&](auto&... term) { (term.resize(n), ...); }, terms_);
@@ -30,8 +31,8 @@ class RatesPass final : public Pass {
     parallel_for_particles(n, [&](std::size_t i) {
       const bool boundary = s.kind[i] != ParticleKind::fluid;
       RateSums sum;
-      for_each_pair(table_, list, i, [&](const Pair& p) {
-        std::apply([&](const auto&... term) { (term.add(s, table_, p, boundary, sum), ...); }, terms_);
+      for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
+        std::apply([&](const auto&... term) { (term.add(s, p, boundary, sum), ...); }, terms_);
       });
       if constexpr (kDensityRate) s.drho_dt[i] = sum.drho;
       std::apply([&](const auto&... term) { (store(term, s, i, sum), ...); }, terms_);
@@ -44,7 +45,7 @@ class RatesPass final : public Pass {
     if constexpr (Term::output == RateOutput::strain_rate) Term::store(s, i, sum);
   }
 
-  const PairTable& table_;
+  const PairGeometry& pairs_;
   std::tuple<Terms...> terms_;
   std::string name_;
 };

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "sph/particles/particle_store.hpp"
-#include "sph/physics/pair_table.hpp"
+#include "sph/neighbours/neighbour_search.hpp"
 #include "sph/physics/pass.hpp"
 
 namespace sph {

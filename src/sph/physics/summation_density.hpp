@@ -26,44 +26,44 @@ namespace sph {
 template <class Kernel>
 class SummationDensityPass final : public Pass {
  public:
-  SummationDensityPass(Kernel kernel, const PairTable& table, double wall_floor)
-      : kernel_(kernel), table_(table), wall_floor_(wall_floor) {}
+  static constexpr PairColumns kColumns{.W = true};
+
+  SummationDensityPass(Kernel kernel, const PairGeometry& pairs, double wall_floor)
+      : kernel_(kernel), pairs_(pairs), wall_floor_(wall_floor) {}
   std::string_view name() const override { return "summation_density"; }
-  PairColumns columns() const override { return {.W = true}; }
+  PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     parallel_for_particles(s.size(), [&](std::size_t i) {
       double rho = s.m[i] * kernel_.W(0.0, s.h[i]);
-      const std::size_t end = list.offsets[i + 1];
-      for (std::size_t k = list.offsets[i]; k < end; ++k) rho += s.m[list.indices[k]] * table_.W[k];
+      for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) { rho += s.m[p.j] * p.W; });
       s.rho[i] = s.kind[i] == ParticleKind::fluid || rho >= wall_floor_ ? rho : wall_floor_;
     });
   }
 
  private:
   Kernel kernel_;
-  const PairTable& table_;
+  const PairGeometry& pairs_;
   double wall_floor_;
 };
 
 // The Shepard sum sum_j V_j W_ij of particle i over all its neighbours and itself (1 where the
-// kernel is full, about 1/2 at a free surface), from a table with the W column.
+// kernel is full, about 1/2 at a free surface).
 template <class Kernel>
-double kernel_sum(const Kernel& kernel, const ParticleStore& s, const NeighbourList& list, const PairTable& t,
+double kernel_sum(const Kernel& kernel, const ParticleStore& s, const NeighbourList& list, const PairGeometry& pairs,
                   std::size_t i) {
   double sum = s.m[i] / s.rho[i] * kernel.W(0.0, s.h[i]);
-  const std::size_t end = list.offsets[i + 1];
-  for (std::size_t k = list.offsets[i]; k < end; ++k) {
-    const std::size_t j = list.indices[k];
-    sum += s.m[j] / s.rho[j] * t.W[k];
-  }
+  for_each_pair(pairs, list, i, {.W = true}, [&](const Pair& p) { sum += s.m[p.j] / s.rho[p.j] * p.W; });
   return sum;
 }
 
 template <class Kernel>
 class ShepardFilterPass final : public Pass {
  public:
-  ShepardFilterPass(Kernel kernel, const PairTable& table) : kernel_(kernel), table_(table) {}
+  static constexpr PairColumns kColumns{.W = true};
+
+  ShepardFilterPass(Kernel kernel, const PairGeometry& pairs) : kernel_(kernel), pairs_(pairs) {}
   std::string_view name() const override { return "shepard_filter"; }
+  PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t n = s.size();
     filtered_.resize(n);
@@ -74,9 +74,9 @@ class ShepardFilterPass final : public Pass {
       }
       const double self = s.m[i] * kernel_.W(0.0, s.h[i]);
       double mass = self, volume = self / s.rho[i];
-      for_each_pair(table_, list, i, [&](const Pair& p) {
+      for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
         if (s.kind[p.j] != ParticleKind::fluid) return;
-        const double w = s.m[p.j] * kernel_.W(std::sqrt(p.r2()), 0.5 * (s.h[i] + s.h[p.j]));
+        const double w = s.m[p.j] * p.W;
         mass += w;
         volume += w / s.rho[p.j];
       });
@@ -92,7 +92,7 @@ class ShepardFilterPass final : public Pass {
 
  private:
   Kernel kernel_;
-  const PairTable& table_;
+  const PairGeometry& pairs_;
   std::vector<double> filtered_;
 };
 

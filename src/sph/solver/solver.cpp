@@ -11,7 +11,7 @@
 #include "sph/particles/parallel.hpp"
 #include "sph/particles/spatial_sort.hpp"
 #include "sph/physics/momentum.hpp"
-#include "sph/physics/pair_table.hpp"
+#include "sph/physics/pair_geometry.hpp"
 #include "sph/physics/pressure.hpp"
 #include "sph/physics/rates.hpp"
 #include "sph/physics/summation_density.hpp"
@@ -47,18 +47,18 @@ std::optional<T> engaged_if(bool on, T term) {
 }
 
 // The rates pass of the given terms; none when no term is enabled.
-std::unique_ptr<Pass> rates_pass(const PairTable& table, std::optional<Continuity> continuity,
+std::unique_ptr<Pass> rates_pass(const PairGeometry& pairs, std::optional<Continuity> continuity,
                                  std::optional<StrainRate> strain, std::optional<DensityDiffusion<false>> molteni,
                                  std::optional<DensityDiffusion<true>> fourtakas) {
   return with_engaged(
       [&](auto... terms) -> std::unique_ptr<Pass> {
         if constexpr (sizeof...(terms) == 0) return nullptr;
-        else return std::make_unique<RatesPass<decltype(terms)...>>(table, std::move(terms)...);
+        else return std::make_unique<RatesPass<decltype(terms)...>>(pairs, std::move(terms)...);
       },
       std::tuple<>{}, std::move(continuity), std::move(strain), std::move(molteni), std::move(fourtakas));
 }
 
-std::unique_ptr<Pass> rates_pass(const SolverOptions& o, const PairTable& table, bool strain_rate) {
+std::unique_ptr<Pass> rates_pass(const SolverOptions& o, const PairGeometry& pairs, bool strain_rate) {
   const auto& diffusion = o.density_diffusion;
   const bool continuity = o.density == DensityForm::continuity;
   DensityDiffusion<true> fourtakas;
@@ -70,12 +70,12 @@ std::unique_ptr<Pass> rates_pass(const SolverOptions& o, const PairTable& table,
     fourtakas.hydrostatic_x = hydrostatic * o.gravity_x;
     fourtakas.hydrostatic_y = hydrostatic * o.gravity_y;
   }
-  return rates_pass(table, engaged_if(continuity, Continuity{}), engaged_if(strain_rate, StrainRate{}),
+  return rates_pass(pairs, engaged_if(continuity, Continuity{}), engaged_if(strain_rate, StrainRate{}),
                     engaged_if(diffusion && diffusion->form == DensityDiffusionForm::molteni, molteni),
                     engaged_if(diffusion && diffusion->form == DensityDiffusionForm::fourtakas, fourtakas));
 }
 
-std::unique_ptr<Pass> momentum_pass(const SolverOptions& o, const PairTable& table) {
+std::unique_ptr<Pass> momentum_pass(const SolverOptions& o, const PairGeometry& pairs) {
   const auto& ap = o.artificial_pressure;
   const auto& lj = o.repulsion;
   ArtificialPressure pressure_correction;
@@ -101,21 +101,12 @@ std::unique_ptr<Pass> momentum_pass(const SolverOptions& o, const PairTable& tab
   viscosity.c0 = o.eos.c0;
   return with_engaged(
       [&](auto... terms) -> std::unique_ptr<Pass> {
-        return std::make_unique<MomentumPass<decltype(terms)...>>(table, Vec2{o.gravity_x, o.gravity_y}, std::move(terms)...);
+        return std::make_unique<MomentumPass<decltype(terms)...>>(pairs, Vec2{o.gravity_x, o.gravity_y}, std::move(terms)...);
       },
       std::tuple<PressureForce>{}, engaged_if(o.mu > 0.0, newtonian), engaged_if(o.artificial_viscosity > 0.0, viscosity),
       engaged_if(ap.has_value(), pressure_correction),
       engaged_if(lj && !lj->fluid_pairs, repulsion(LennardJonesRepulsion<false>{})),
       engaged_if(lj && lj->fluid_pairs, repulsion(LennardJonesRepulsion<true>{})));
-}
-
-// The pair table with the kernel columns c.
-template <class K, bool kPeriodic>
-std::unique_ptr<Pass> pair_table_pass(const K& kernel, PairColumns c, double rho0, Periodicity periodicity, PairTable& table) {
-  if (c.W && c.kernel_ratio) return std::make_unique<PairTablePass<K, kPeriodic, true, true>>(kernel, periodicity, rho0, table);
-  if (c.W) return std::make_unique<PairTablePass<K, kPeriodic, true, false>>(kernel, periodicity, rho0, table);
-  if (c.kernel_ratio) return std::make_unique<PairTablePass<K, kPeriodic, false, true>>(kernel, periodicity, rho0, table);
-  return std::make_unique<PairTablePass<K, kPeriodic, false, false>>(kernel, periodicity, rho0, table);
 }
 
 Periodicity periodicity_of(const Domain& d) {
@@ -168,6 +159,11 @@ void Solver::assemble(const K& kernel) {
   const Periodicity periodicity = periodicity_of(o.domain);
   const bool periodic = o.domain.periodic_x || o.domain.periodic_y;
   const auto group = [&](PassGroup g) -> auto& { return groups_[static_cast<std::size_t>(g)]; };
+  if (periodic)
+    pairs_ = std::make_unique<KernelPairGeometry<K, true>>(kernel, periodicity, o.eos.rho0, o.pair_data);
+  else
+    pairs_ = std::make_unique<KernelPairGeometry<K, false>>(kernel, periodicity, o.eos.rho0, o.pair_data);
+  const PairGeometry& pairs = *pairs_;
 
   const SmoothingLengthOptions& h = o.smoothing_length;
   if (h.form == SmoothingLengthForm::akde) {
@@ -179,29 +175,27 @@ void Solver::assemble(const K& kernel) {
   }
   if (h.form == SmoothingLengthForm::density || h.form == SmoothingLengthForm::mass)
     group(PassGroup::smoothing_length).push_back(std::make_unique<DensitySmoothingLengthPass>(h.form, h.K, o.eos.rho0));
-  if (o.shepard_interval > 0) group(PassGroup::density_filter).push_back(std::make_unique<ShepardFilterPass<K>>(kernel, pair_table_));
+  if (o.shepard_interval > 0) group(PassGroup::density_filter).push_back(std::make_unique<ShepardFilterPass<K>>(kernel, pairs));
 
   if (o.density == DensityForm::summation)
-    group(PassGroup::density).push_back(std::make_unique<SummationDensityPass<K>>(kernel, pair_table_, o.eos.rho0));
-  if (auto rates = rates_pass(o, pair_table_, o.mu > 0.0)) group(PassGroup::density).push_back(std::move(rates));
+    group(PassGroup::density).push_back(std::make_unique<SummationDensityPass<K>>(kernel, pairs, o.eos.rho0));
+  if (auto rates = rates_pass(o, pairs, o.mu > 0.0)) group(PassGroup::density).push_back(std::move(rates));
   group(PassGroup::forces).push_back(std::make_unique<PressurePass>(o.eos));
-  group(PassGroup::forces).push_back(momentum_pass(o, pair_table_));
+  group(PassGroup::forces).push_back(momentum_pass(o, pairs));
   // The density rate of the kicked velocity, for a scheme that drifts the density after the kick.
-  if (scheme_.evaluates(PassGroup::density_rate)) group(PassGroup::density_rate).push_back(rates_pass(o, pair_table_, false));
+  if (scheme_.evaluates(PassGroup::density_rate)) group(PassGroup::density_rate).push_back(rates_pass(o, pairs, false));
 
   if (o.shifting) {
     if (o.shifting->R > 0.0)
-      shifting_ = std::make_unique<LindShifting<true>>(pair_table_, *o.shifting, o.eos.rho0);
+      shifting_ = std::make_unique<LindShifting<true>>(pairs, *o.shifting, o.eos.rho0);
     else
-      shifting_ = std::make_unique<LindShifting<false>>(pair_table_, *o.shifting, o.eos.rho0);
+      shifting_ = std::make_unique<LindShifting<false>>(pairs, *o.shifting, o.eos.rho0);
   }
 
-  // The search fills the pair table with the columns the passes declare they read.
-  PairColumns columns = shifting_ ? shifting_->columns() : PairColumns{};
+  // What the search captures for the pairs: the union of the columns the passes read.
+  pair_columns_ = shifting_ ? shifting_->columns() : PairColumns{};
   for (const auto& passes : groups_)
-    for (const auto& pass : passes) columns = columns | pass->columns();
-  pair_table_pass_ = periodic ? pair_table_pass<K, true>(kernel, columns, o.eos.rho0, periodicity, pair_table_)
-                              : pair_table_pass<K, false>(kernel, columns, o.eos.rho0, periodicity, pair_table_);
+    for (const auto& pass : passes) pair_columns_ = pair_columns_ | pass->columns();
 }
 
 Solver::Solver(ParticleStore& store, SolverOptions options) : Solver(store, std::move(options), nullptr) {}
@@ -267,7 +261,7 @@ void Solver::refuse_summation_on_a_free_surface(const K& kernel) const {
   const ParticleStore& s = store_;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != ParticleKind::fluid) continue;
-    const double sum = kernel_sum(kernel, s, neighbours_, pair_table_, i);
+    const double sum = kernel_sum(kernel, s, neighbours_, *pairs_, i);
     if (sum >= 0.95) continue;
     std::ostringstream os;
     os.precision(3);
@@ -288,7 +282,7 @@ std::vector<std::string> Solver::stage_names() const {
 }
 
 std::vector<std::string> Solver::pass_names() const {
-  std::vector<std::string> names{"search: " + std::string(pair_table_pass_->name())};
+  std::vector<std::string> names;
   for (std::size_t g = 0; g < groups_.size(); ++g)
     for (const auto& pass : groups_[g])
       names.push_back(std::string(to_string(static_cast<PassGroup>(g))) + ": " + std::string(pass->name()));
@@ -318,7 +312,7 @@ void Solver::search(bool pilot) {
     sorted_this_step_ = true;
   }
   profile_.time(StepProfile::neighbours, [&] { build_neighbours(pilot); });
-  if (!pilot) profile_.time(StepProfile::pair_table, [&] { pair_table_pass_->run(store_, neighbours_); });
+  if (!pilot) profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, neighbours_, pair_columns_); });
 }
 
 void Solver::evaluate(PassGroup group) {

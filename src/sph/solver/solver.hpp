@@ -2,7 +2,7 @@
 // The WCSPH solver. It is assembled once from SolverOptions: a time-integration scheme (a list of
 // stages, time/scheme.hpp) and the groups of passes its stages evaluate, each group holding only
 // what the scene enabled:
-//   search            neighbour list, pair table (separations, kernel gradients, [W], [f_ij])
+//   search            neighbour list, and the state the pairs are computed at (pair_geometry.hpp)
 //   pilot_density     [AKDE's pilot density]           smoothing_length  [(24), (25), AKDE]
 //   density_filter    [Shepard filter]                 density           [summation (18)], rates
 //   forces            Tait pressure (3), momentum (16) with its terms      density_rate  [rates]
@@ -122,6 +122,7 @@ struct SolverOptions {
   double gravity_x = 0.0, gravity_y = -9.81;
   TimeStepOptions time_step;
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
+  PairData pair_data = PairData::recompute;  // the pairs' kernel values: by every pass, or once by the search
   Domain domain;
   EscapePolicy escaped = EscapePolicy::stop;
   std::vector<OutletOptions> outlets;
@@ -213,9 +214,9 @@ class Solver final : private StepServices {
   double support_;
   std::unique_ptr<NeighbourSearch> search_;
   Scheme scheme_;
-  PairTable pair_table_;        // before the passes: they refer to it
-  std::vector<double> pilot_;   // AKDE's pilot density
-  std::unique_ptr<Pass> pair_table_pass_;
+  std::unique_ptr<PairGeometry> pairs_;  // before the passes: they refer to it
+  PairColumns pair_columns_;             // what the passes read of their pairs
+  std::vector<double> pilot_;            // AKDE's pilot density
   std::array<std::vector<std::unique_ptr<Pass>>, 6> groups_;  // by PassGroup
   std::unique_ptr<ParticleShifting> shifting_;
   std::unique_ptr<Refinement> refinement_;

@@ -48,7 +48,7 @@ enum class StageKind : std::uint8_t {
   leapfrog_predict,  // v, rho, h at the full step, for the next step's rates
   shift,             // particle shifting moves the fluid (the solver computes the displacement)
   pilot_search,      // neighbours with the reference smoothing length (AKDE's pilot)
-  search,            // neighbours and the pair table of the current positions and h
+  search,            // neighbours, and the positions and h their pairs are computed at
   evaluate,          // a group of passes
   change_particles,  // splitting and merging; outlets take in fluid and drop what leaves them; a new search if the set changed
 };

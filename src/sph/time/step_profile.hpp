@@ -14,7 +14,7 @@ struct StepProfile {
     time_step,         // choosing dt
     sort,              // re-sorting the store into cell order
     neighbours,        // the neighbour search
-    pair_table,        // separations and kernel values of every pair
+    pair_state,        // the positions and h the pairs are computed at (pair_geometry.hpp)
     pilot_density,     // the pass groups, in PassGroup's order
     smoothing_length,
     density_filter,
@@ -28,7 +28,7 @@ struct StepProfile {
     count
   };
   static constexpr std::array<std::string_view, count> names = {
-      "time_step", "sort", "neighbours", "pair_table", "pilot_density", "smoothing_length", "density_filter",
+      "time_step", "sort", "neighbours", "pair_state", "pilot_density", "smoothing_length", "density_filter",
       "density", "forces", "density_rate", "integrate", "shift", "change_particles", "check"};
 
   std::array<double, count> seconds{};

@@ -27,8 +27,8 @@ struct ArtificialPressure {
     const double p_over_rho2 = s.p[i] / (s.rho[i] * s.rho[i]);
     R[i] = p_over_rho2 < 0.0 ? -eps * p_over_rho2 : eps_positive * p_over_rho2;
   }
-  void add(const ParticleStore& s, const PairTable& t, const Pair& p, Vec2& a) const {
-    const double c = s.m[p.j] * (R[p.i] + R[p.j]) * integer_power(t.kernel_ratio[p.k], n);
+  void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
+    const double c = s.m[p.j] * (R[p.i] + R[p.j]) * integer_power(p.kernel_ratio, n);
     a.x -= c * (p.F * p.dx);
     a.y -= c * (p.F * p.dy);
   }

@@ -16,7 +16,7 @@ struct ArtificialViscosity : NoParticleFactors {
   double alpha = 0.0;
   double c0 = 0.0;
 
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, Vec2& a) const {
+  void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
     const std::size_t i = p.i, j = p.j;
     const double vdotx = (s.vx[i] - s.vx[j]) * p.dx + (s.vy[i] - s.vy[j]) * p.dy;
     if (vdotx >= 0.0) return;

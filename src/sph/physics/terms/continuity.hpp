@@ -15,7 +15,7 @@ struct Continuity : NoParticleFactors {
   static constexpr PairColumns columns{};
   static constexpr RateOutput output = RateOutput::density_rate;
 
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, bool boundary_i, RateSums& sum) const {
+  void add(const ParticleStore& s, const Pair& p, bool boundary_i, RateSums& sum) const {
     if (boundary_i && s.kind[p.j] != ParticleKind::fluid) return;
     const double gx = p.F * p.dx, gy = p.F * p.dy;
     const double vjx = s.vx[p.j] - s.vx[p.i], vjy = s.vy[p.j] - s.vy[p.i];

@@ -33,7 +33,7 @@ struct DensityDiffusion {
 
   void resize(std::size_t n) { volume.resize(n); }
   void prepare(const ParticleStore& s, std::size_t i) { volume[i] = s.m[i] / s.rho[i]; }
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, bool boundary_i, RateSums& sum) const {
+  void add(const ParticleStore& s, const Pair& p, bool boundary_i, RateSums& sum) const {
     if (boundary_i || s.kind[p.j] != ParticleKind::fluid) return;
     double difference = s.rho[p.i] - s.rho[p.j];
     if constexpr (kHydrostatic) difference -= hydrostatic_x * p.dx + hydrostatic_y * p.dy;

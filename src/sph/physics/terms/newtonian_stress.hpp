@@ -20,7 +20,7 @@ struct StrainRate {
 
   void resize(std::size_t n) { volume.resize(n); }
   void prepare(const ParticleStore& s, std::size_t i) { volume[i] = s.m[i] / s.rho[i]; }
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, bool boundary_i, RateSums& sum) const {
+  void add(const ParticleStore& s, const Pair& p, bool boundary_i, RateSums& sum) const {
     if (boundary_i && s.kind[p.j] != ParticleKind::fluid) return;
     const double gx = p.F * p.dx, gy = p.F * p.dy;
     const double vjx = s.vx[p.j] - s.vx[p.i], vjy = s.vy[p.j] - s.vy[p.i];
@@ -57,7 +57,7 @@ struct NewtonianStressForce {
     txy[i] = mu * s.eps_xy[i] * inv_rho2;
     tyy[i] = mu * s.eps_yy[i] * inv_rho2;
   }
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, Vec2& a) const {
+  void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
     const double gx = p.F * p.dx, gy = p.F * p.dy;
     const double sxx = txx[p.i] + txx[p.j], sxy = txy[p.i] + txy[p.j], syy = tyy[p.i] + tyy[p.j];
     a.x += s.m[p.j] * (sxx * gx + sxy * gy);

@@ -17,7 +17,7 @@ struct PressureForce {
     const double inv_rho2 = 1.0 / (s.rho[i] * s.rho[i]);
     p_over_rho2[i] = s.p[i] * inv_rho2;
   }
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, Vec2& a) const {
+  void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
     const double c = s.m[p.j] * (p_over_rho2[p.i] + p_over_rho2[p.j]);
     a.x -= c * (p.F * p.dx);
     a.y -= c * (p.F * p.dy);

@@ -27,7 +27,7 @@ struct LennardJonesRepulsion {
 
   void resize(std::size_t count) { r0.resize(count); }
   void prepare(const ParticleStore& s, std::size_t i) { r0[i] = r0_over_dp * particle_spacing(s.m[i], rho0); }
-  void add(const ParticleStore& s, const PairTable&, const Pair& p, Vec2& a) const {
+  void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
     if constexpr (!kFluidPairs) {
       if (s.kind[p.j] == ParticleKind::fluid) return;
     }

@@ -2,9 +2,9 @@
 // What the pair terms of the momentum and density-rate passes have in common. A term is a small
 // value type (SWIFT's iact functions, PySPH's equations are the models):
 //   name                       for the pass list ("pressure", "continuity")
-//   columns                    the kernel columns it needs in the pair table
+//   columns                    the kernel columns it reads from the pair (pair_traversal.hpp)
 //   resize(n), prepare(s, i)   its per-particle factors, once per particle per evaluation
-//   add(s, table, pair, sum)   a pure pair function: reads the pair and both particles, adds to sum
+//   add(s, pair, sum)          a pure pair function: reads the pair and both particles, adds to sum
 // The passes (momentum.hpp, rates.hpp) are assembled at compile time from the enabled terms and
 // traverse the pairs once; a term a scene does not enable is not in its pass.
 
