@@ -107,10 +107,14 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {
 
 TYPED_TEST(KernelTest, ZeroOutsideSupportAndDecreasingInside) {
   const double R = TypeParam::support * this->h;
-  EXPECT_EQ(this->kernel.W(R, this->h), 0.0);
+  // The kernels scale r by 1/h (kernels.hpp), whose rounding can leave q = R (1/h) an ulp below
+  // the support: W(R) is then zero within rounding (the LIQ's quartic tail cancels to an ulp of
+  // W(0) there), and exactly zero from R (1 + 1e-12) on.
+  EXPECT_LE(std::abs(this->kernel.W(R, this->h)), 1e-14 * this->kernel.W(0.0, this->h));
+  EXPECT_LE(std::abs(this->kernel.grad_factor(R, this->h)), 1e-14 * std::abs(this->kernel.grad_factor(0.5 * R, this->h)));
   EXPECT_EQ(this->kernel.W(R * (1 + 1e-12), this->h), 0.0);
+  EXPECT_EQ(this->kernel.grad_factor(R * (1 + 1e-12), this->h), 0.0);
   EXPECT_EQ(this->kernel.W(10 * R, this->h), 0.0);
-  EXPECT_EQ(this->kernel.grad_factor(R, this->h), 0.0);
   EXPECT_EQ(this->kernel.grad_factor(10 * R, this->h), 0.0);
   for (int k = 1; k < 1000; ++k) {
     const double r = R * k / 1000.0;
