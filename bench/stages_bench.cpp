@@ -1,8 +1,10 @@
 // Issue 12's harness: one solver step of a developed dam break at 10^4, 10^5 and 10^6 fluid
 // particles, for each kernel, with the store in cell order (re-sorted every 20 steps, as runs
 // keep it) or shuffled (never re-sorted), on 1 and 2 threads. The default configuration of the
-// built-in dam break (density diffusion and shifting on). Besides the step's time, the counters
-// give each part of the step per particle (the solver's StepProfile: neighbours, pair_table,
+// built-in dam break (density diffusion and shifting on), with the pairs' kernel values stored
+// (the default) or, for Wendland and the Gaussian, also recomputed by every pass
+// (sorted_recomputed). Besides the step's time, the counters
+// give each part of the step per particle (the solver's StepProfile: neighbours, pair_state,
 // density, forces, ...), the pairs a particle has and the pairs per second. bench/run_stages.sh
 // runs it and writes bench/stages.md.
 #include <benchmark/benchmark.h>
@@ -20,7 +22,7 @@ namespace {
 // resolution r gives r x 2r fluid particles: 71 -> 10,082, 224 -> 100,352, 707 -> 999,698.
 int warm_up_steps(long resolution) { return resolution >= 700 ? 20 : 200; }  // into the collapse; fewer where a step is long
 
-void BM_Step(benchmark::State& state, const char* kernel, bool sorted, const char* pair_data = "recompute") {
+void BM_Step(benchmark::State& state, const char* kernel, bool sorted, const char* pair_data = "store") {
   const long resolution = state.range(0);
   omp_set_num_threads(static_cast<int>(state.range(1)));
   std::vector<std::string> sets{std::string("kernel=") + kernel, "resolution=" + std::to_string(resolution), "vtk=off",
@@ -59,10 +61,10 @@ void arguments(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK_CAPTURE(BM_Step, wendland_sorted, "wendland", true)->Apply(arguments);
-BENCHMARK_CAPTURE(BM_Step, wendland_sorted_stored, "wendland", true, "store")->Apply(arguments);
+BENCHMARK_CAPTURE(BM_Step, wendland_sorted_recomputed, "wendland", true, "recompute")->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, cubic_sorted, "cubic", true)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, gaussian_sorted, "gaussian", true)->Apply(arguments);
-BENCHMARK_CAPTURE(BM_Step, gaussian_sorted_stored, "gaussian", true, "store")->Apply(arguments);
+BENCHMARK_CAPTURE(BM_Step, gaussian_sorted_recomputed, "gaussian", true, "recompute")->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, wendland_shuffled, "wendland", false)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, cubic_shuffled, "cubic", false)->Apply(arguments);
 BENCHMARK_CAPTURE(BM_Step, gaussian_shuffled, "gaussian", false)->Apply(arguments);

@@ -11,7 +11,7 @@ for b in data["benchmarks"]:
         continue
     # BM_Step/wendland_sorted/resolution:71/threads:1/...
     parts = b["name"].split("/")
-    kernel, order = parts[1].split("_")
+    kernel, order = parts[1].split("_", 1)  # order: sorted, shuffled, sorted_recomputed
     resolution = int(parts[2].split(":")[1])
     threads = int(parts[3].split(":")[1])
     rows[(kernel, order, resolution, threads)] = b
@@ -33,7 +33,7 @@ for (kernel, order, resolution, threads), b in sorted(rows.items()):
     print(f"| {kernel} | {order} | {int(b['particles']):,} | {b['pairs_per_particle']:.1f} | {t1:.1f} | {t2:.1f} | "
           f"{t1 / t2:.2f} | {two['particle_steps_per_s'] / 1e6:.2f} | {two['pairs_per_s'] / 1e6:.1f} |")
 
-stages = ["time_step", "sort", "neighbours", "pair_table", "density", "forces", "density_rate", "integrate", "shift", "check"]
+stages = ["time_step", "sort", "neighbours", "pair_state", "density", "forces", "density_rate", "integrate", "shift", "check"]
 
 
 def stage_table(threads_wanted, label):
@@ -49,7 +49,7 @@ stage_table(2, "2 threads")
 stage_table(1, "1 thread")
 print("\nReading it: one measurement each on a shared 2-core machine, so a single row can be off by tens of "
       "percent (the cubic spline and Wendland have the same pairs and cost about the same; where they differ, "
-      "that is the machine). The pair table is the largest part for every kernel, and for the Gaussian (3h "
-      "support, twice the pairs, an exp a pair) close to half the step; a store out of cell order costs 2 - 20 "
-      "times at 10^6. Google Benchmark's 'library was built as DEBUG' warning is about Debian's libbenchmark, "
+      "that is the machine). pair_state is the search's capture of the positions and h and, with the kernel "
+      "values stored, their evaluation for every pair (sorted_recomputed: each pass evaluates them instead, "
+      "inside its own part). docs/performance.md compares the ways with medians of alternating runs. Google Benchmark's 'library was built as DEBUG' warning is about Debian's libbenchmark, "
       "not sph2d (built Release).")

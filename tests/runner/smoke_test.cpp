@@ -193,13 +193,13 @@ TEST(RunEstimate, CountsAndRefusals) {
   EXPECT_THROW(refuse_if_too_big(e, 24e9, 1e6), SceneError);  // 53 MB of output, 1 MB allowed
   EXPECT_NO_THROW(refuse_if_too_big(e, 24e9, 1e9));
   // The parser refuses it at once (before its checks fill the regions), naming the key and the
-  // parameter behind it; so does every command that reads the scene. (2e10 particles: 25 TB.)
+  // parameter behind it; so does every command that reads the scene. (2e10 particles: 19 TB.)
   try {
     parse_scene(yaml, "dam_break", {"resolution=1e5"});
     ADD_FAILURE() << "2e10 particles accepted";
   } catch (const SceneError& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find("'dp': the run would need about 2.52e+04 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("'dp': the run would need about 1.94e+04 GB"), std::string::npos) << what;
     EXPECT_NE(what.find("resolution = 1e5 = 100000 (--set)"), std::string::npos) << what;
   }
 }

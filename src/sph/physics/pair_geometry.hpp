@@ -1,12 +1,12 @@
 #pragma once
 // The pair data of pair_traversal.hpp for one kernel, from the state the search captured (x, y, h:
-// 24 B a particle; 8 more for the spacings of the kernel ratio). Two ways, by the scene's
-// pair_data (measured in bench/stages.md and docs/performance.md):
+// 24 B a particle; 16 more for the kernel ratio). Two ways, by the scene's pair_data (measured in
+// docs/performance.md):
+//   store      (the default) the search evaluates the kernel once for each directed pair and keeps
+//              F (and W, f_ij where a pass reads them), 8 B a column a pair; the passes recompute
+//              only the separation, which was two thirds of the old table (dx, dy, F, f_ij);
 //   recompute  every pass computes r and the kernel for each directed pair it reads: nothing by
-//              pair is kept beyond the neighbour list;
-//   store      the search evaluates the kernel once for each directed pair and keeps F (and W,
-//              f_ij where a pass reads them), 8 B a column a pair; the passes recompute only the
-//              separation.
+//              pair is kept beyond the neighbour list (half the memory of a large run).
 // x_i - x_j is exactly -(x_j - x_i), and r, 1/h_ij and the spacings are symmetric, so the pairs
 // (i, j) and (j, i) are exactly antisymmetric, and the two ways give the same bits.
 
@@ -24,7 +24,7 @@ template <class Kernel, bool kPeriodic>
 class KernelPairGeometry final : public PairGeometry {
  public:
   // rho0 gives the particles' spacings for the kernel ratio (particle_spacing).
-  KernelPairGeometry(Kernel kernel, Periodicity periodicity, double rho0, PairData data = PairData::recompute)
+  KernelPairGeometry(Kernel kernel, Periodicity periodicity, double rho0, PairData data = PairData::store)
       : kernel_(kernel), periodicity_(periodicity), rho0_(rho0), data_(data) {}
 
   void capture(const ParticleStore& s, const NeighbourList& list, PairColumns columns) override {

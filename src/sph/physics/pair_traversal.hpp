@@ -3,11 +3,10 @@
 // list the passes see the separation x_i - x_j (the minimum image across periodic axes) and the
 // kernel's gradient factor (dW/dr)/r at h_ij = (h_i + h_j)/2, so that grad_i W_ij = F (x_i - x_j),
 // and the kernel columns that the pass asks for, from the positions and h of the search
-// (pair_geometry.hpp): recomputed by each pass, or their kernel values stored by the search.
-// h_ij is the
-// symmetric mean, so grad_i W_ij = -grad_j W_ji exactly and every pairwise term below conserves
-// momentum (Hernquist & Katz 1989 average the two kernels instead; the mean h is what the
-// neighbour criterion uses too). Lists are full, so every pass gathers into particle i only: no
+// (pair_geometry.hpp): their kernel values stored by the search, or recomputed by each pass. h_ij
+// is the symmetric mean, so grad_i W_ij = -grad_j W_ji exactly and every pairwise term below
+// conserves momentum (Hernquist & Katz 1989 average the two kernels instead; the mean h is what
+// the neighbour criterion uses too). Lists are full, so every pass gathers into particle i only: no
 // atomics, and sums are deterministic on any thread count.
 
 #include <cmath>

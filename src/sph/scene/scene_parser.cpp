@@ -670,11 +670,9 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   }
   o.sort_interval = top.integer("sort_interval", 20);
   require(o.sort_interval >= 0, top, "sort_interval", "must be >= 0 (0: never re-sort)");
-  // auto: stored for the Gaussian, whose exp made recomputing it 1.7x slower a step; recomputed
-  // for the polynomial kernels, as fast within the noise and without 8 B a pair (docs/performance.md).
-  const std::string pair_data = top.choice("pair_data", {"auto", "recompute", "store"}, "auto");
-  const bool gaussian = std::holds_alternative<Gaussian>(o.kernel);
-  o.pair_data = pair_data == "store" || (pair_data == "auto" && gaussian) ? PairData::store : PairData::recompute;
+  // store: 1.1x the step time of the old full table (dx, dy were most of it); recompute: half the
+  // memory of a large run, at 1.2 - 1.4x the step time (1.7x for the Gaussian's exp): docs/performance.md.
+  o.pair_data = top.choice("pair_data", {"store", "recompute"}, "store") == "store" ? PairData::store : PairData::recompute;
 
   scene.end_time = top.number("end_time", 1.0);
   require(scene.end_time >= 0.0, top, "end_time", "must be >= 0, got " + std::to_string(scene.end_time));

@@ -18,10 +18,11 @@ namespace sph {
 
 namespace {
 
-// Bytes of a run per particle: 550 for the fields and 33.5 per neighbour (the pair table's index,
-// dx, dy, gradient factor and kernel ratio, with the lists' headroom), fitted to issue 12's peak
-// RSS of the dam break at 51,200 particles (1,260 B with 21 neighbours, 2,150 B with 48).
-constexpr double bytes_per_particle = 550.0, bytes_per_neighbour = 33.5;
+// Bytes of a run per particle: 460 for the fields, 8 per neighbour (the list's index and the
+// search's copy of it) and 8 more per neighbour for each kernel column the search stores
+// (pair_data: store), from the peak RSS of the plain dam break at 10^6 particles (Wendland,
+// recomputed: 630 B with 21 neighbours; Gaussian, F stored: 1,117 B with 48, estimated 1,225).
+constexpr double bytes_per_particle = 460.0, bytes_per_neighbour = 8.0, bytes_per_stored_column = 8.0;
 // A VTK frame: 80 B a particle measured on the default dam break (zlib-compressed); 100 with margin.
 constexpr double vtk_bytes_per_particle = 100.0;
 constexpr double picture_bytes = 150e3, movie_frame_bytes = 30e3, row_bytes = 1e3;
@@ -76,7 +77,13 @@ RunEstimate estimate_run(const Scene& scene) {
   }
   const double reach = kernel_support(scene.solver.kernel) * scene.h_over_dp;  // in dp
   e.neighbours = std::numbers::pi * reach * reach;
-  e.memory_bytes = e.particles() * (bytes_per_particle + bytes_per_neighbour * e.neighbours);
+  const SolverOptions& o = scene.solver;
+  const double stored_columns =
+      o.pair_data == PairData::store
+          ? 1.0 + (o.artificial_pressure || (o.shifting && o.shifting->R > 0.0)) +
+                (o.density == DensityForm::summation || o.shepard_interval > 0)
+          : 0.0;
+  e.memory_bytes = e.particles() * (bytes_per_particle + (bytes_per_neighbour + bytes_per_stored_column * stored_columns) * e.neighbours);
   // h = 1.3 dp gives 21 - 48 neighbours; far more, and h_over_dp is what to change.
   if (e.memory_key.empty()) e.memory_key = e.neighbours > 150 ? "h_over_dp" : "dp";
   char reason[200];

@@ -122,7 +122,7 @@ struct SolverOptions {
   double gravity_x = 0.0, gravity_y = -9.81;
   TimeStepOptions time_step;
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
-  PairData pair_data = PairData::recompute;  // the pairs' kernel values: by every pass, or once by the search
+  PairData pair_data = PairData::store;  // the pairs' kernel values: once by the search, or by every pass
   Domain domain;
   EscapePolicy escaped = EscapePolicy::stop;
   std::vector<OutletOptions> outlets;
