@@ -11,6 +11,7 @@
 // (i, j) and (j, i) are exactly antisymmetric, and the two ways give the same bits.
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "sph/neighbours/neighbour_search.hpp"
@@ -51,8 +52,9 @@ class KernelPairGeometry final : public PairGeometry {
     if (columns.W) resize_with_headroom(W_, pairs);
     if (columns.kernel_ratio) resize_with_headroom(ratio_, pairs);
     parallel_for_particles(n, [&](std::size_t i) {
+      const double inverse_hi = 1.0 / h_[i];
       for (std::size_t k = list.offsets[i], end = list.offsets[i + 1]; k < end; ++k) {
-        const Pair p = evaluate(i, list.indices[k], columns, 1.0 / h_[i]);
+        const Pair p = evaluate(i, list.indices[k], columns, inverse_hi);
         F_[k] = p.F;
         if (columns.W) W_[k] = p.W;
         if (columns.kernel_ratio) ratio_[k] = p.kernel_ratio;
