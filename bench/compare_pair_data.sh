@@ -9,7 +9,7 @@ build="${1:-build}" resolution="${2:-71}" threads="${3:-1}" runs="${4:-4}" kerne
 cmake --build "$build" --target stages_bench -j "$(nproc)" > /dev/null
 for _ in $(seq "$runs"); do
   for way in sorted sorted_recomputed; do
-    ms=$("$build/bench/stages_bench" --benchmark_filter="${kernel}_${way}/resolution:${resolution}/threads:${threads}\$" \
+    ms=$("$build/bench/stages_bench" --benchmark_filter="${kernel}_${way}/resolution:${resolution}/threads:${threads}/" \
          --benchmark_min_time=0.5 --benchmark_format=json 2>/dev/null |
          python3 -c 'import json, sys; print(json.load(sys.stdin)["benchmarks"][0]["real_time"])')
     echo "$way $ms"
