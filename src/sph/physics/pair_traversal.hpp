@@ -22,7 +22,7 @@ namespace sph {
 
 // The kernel columns beyond the gradient that a term may need.
 struct PairColumns {
-  bool W = false;             // W_ij (summation density, the Shepard filter)
+  bool W = false;             // W_ij (summation density)
   bool kernel_ratio = false;  // f_ij = W(r_ij) / W(dp_ij) of (20) (artificial pressure, shifting)
 
   constexpr PairColumns operator|(PairColumns o) const { return {W || o.W, kernel_ratio || o.kernel_ratio}; }

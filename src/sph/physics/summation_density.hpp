@@ -59,11 +59,8 @@ double kernel_sum(const Kernel& kernel, const ParticleStore& s, const NeighbourL
 template <class Kernel>
 class ShepardFilterPass final : public Pass {
  public:
-  static constexpr PairColumns kColumns{.W = true};
-
   ShepardFilterPass(Kernel kernel, const PairGeometry& pairs) : kernel_(kernel), pairs_(pairs) {}
   std::string_view name() const override { return "shepard_filter"; }
-  PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t n = s.size();
     filtered_.resize(n);
@@ -74,9 +71,10 @@ class ShepardFilterPass final : public Pass {
       }
       const double self = s.m[i] * kernel_.W(0.0, s.h[i]);
       double mass = self, volume = self / s.rho[i];
-      for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
+      // W from the pair here, not a stored column: the filter runs every few steps, the search every step.
+      for_each_pair(pairs_, list, i, {}, [&](const Pair& p) {
         if (s.kind[p.j] != ParticleKind::fluid) return;
-        const double w = s.m[p.j] * p.W;
+        const double w = s.m[p.j] * kernel_.W(std::sqrt(p.r2()), 0.5 * (s.h[i] + s.h[p.j]));
         mass += w;
         volume += w / s.rho[p.j];
       });

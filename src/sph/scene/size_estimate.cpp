@@ -81,7 +81,7 @@ RunEstimate estimate_run(const Scene& scene) {
   const double stored_columns =
       o.pair_data == PairData::store
           ? 1.0 + (o.artificial_pressure || (o.shifting && o.shifting->R > 0.0)) +
-                (o.density == DensityForm::summation || o.shepard_interval > 0)
+                (o.density == DensityForm::summation)
           : 0.0;
   e.memory_bytes = e.particles() * (bytes_per_particle + (bytes_per_neighbour + bytes_per_stored_column * stored_columns) * e.neighbours);
   // h = 1.3 dp gives 21 - 48 neighbours; far more, and h_over_dp is what to change.
