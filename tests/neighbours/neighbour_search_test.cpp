@@ -99,8 +99,7 @@ class NeighbourBackendTest : public ::testing::Test {
     reference.build(in, expected);
     backend.build(in, got);
     ASSERT_EQ(got.size(), cloud.x.size());
-    ASSERT_EQ(got.offsets, expected.offsets);
-    ASSERT_EQ(got.indices, expected.indices);
+    ASSERT_TRUE(got == expected);
     for (std::size_t i = 0; i < got.size(); ++i) {
       const auto list = got.of(i);
       for (std::size_t k = 0; k < list.size(); ++k) {
@@ -218,7 +217,7 @@ TYPED_TEST(NeighbourBackendTest, RebuildIsIdentical) {
   NeighbourList first, second;
   this->backend.build(c.input(2.0), first);
   this->backend.build(c.input(2.0), second);
-  EXPECT_EQ(first.indices, second.indices);
+  EXPECT_TRUE(first == second);
   const auto* data = second.indices.data();
   this->backend.build(c.input(2.0), second);
   EXPECT_EQ(data, second.indices.data()) << "a rebuild at the same size reallocated the list";
@@ -273,8 +272,7 @@ TYPED_TEST(NeighbourBackendTest, SameListOnOneAndTwoThreads) {
   omp_set_num_threads(2);
   this->backend.build(c.input(2.0), parallel);
   omp_set_num_threads(threads);
-  EXPECT_EQ(parallel.offsets, serial.offsets);
-  EXPECT_EQ(parallel.indices, serial.indices);
+  EXPECT_TRUE(parallel == serial);
   this->expect_matches_brute_force(c, 2.0);
 }
 
@@ -316,8 +314,7 @@ TYPED_TEST(NeighbourBackendTest, PeriodicAxesFindMinimumImagePairs) {
     NeighbourList got, expected;
     wrapped.build(c.input(2.0), got);
     reference.build(c.input(2.0), expected);
-    EXPECT_EQ(got.offsets, expected.offsets);
-    EXPECT_EQ(got.indices, expected.indices);
+    EXPECT_TRUE(got == expected);
     const auto direct = minimum_image_pairs(c, 2.0, lx, ly);
     for (std::size_t i = 0; i < c.x.size(); ++i) {
       const auto list = got.of(i);

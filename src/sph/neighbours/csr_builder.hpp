@@ -1,9 +1,12 @@
 #pragma once
 // Parallel assembly of a NeighbourList, shared by the backends. A backend splits its search into
 // work items (cells, tree leaves, particles) and supplies visit(item, writer), which writes the
-// neighbour lists of the item's particles, one list after another, into the thread's Writer.
-// The builder then lays the lists out by particle index. Buffers persist between builds, so a
-// build at steady state allocates nothing.
+// neighbour lists of the item's particles, one list after another, through the thread's Writer.
+// Each thread writes straight into its own region of the list's slots, sized from what it wrote at
+// the last build plus headroom: no per-thread copy to lay out afterwards (that copy was as large
+// as the list, 87 B a particle of a dam break). A thread that outgrows its region (the first
+// build, a compressing flow, a change of thread count) makes the build run again with regions
+// sized by what each thread needed. Buffers persist, so a build at steady state allocates nothing.
 
 #include <omp.h>
 
@@ -13,78 +16,92 @@
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
-#include "sph/particles/buffer.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
 
 class CsrBuilder {
  public:
-  // One thread's lists, in the order it closed them. Aligned to a cache line: the writers of
-  // different threads must not share one.
+  // One thread's writes into its region. Aligned to a cache line: the writers of different
+  // threads must not share one.
   class alignas(64) Writer {
    public:
-    // Room for up to `count` more neighbours of the open list, valid until the next room(). A
-    // search writes every candidate there, advancing its count only for neighbours (no branch),
-    // then keep()s that count.
+    // Room for up to `count` more neighbours of the open list, valid until keep(). A search
+    // writes every candidate there, advancing its count only for neighbours (no branch), then
+    // keep()s that count. Candidates that would run past the region go to a scratch buffer, and
+    // the neighbours among them are copied in if they fit.
     std::uint32_t* room(std::size_t count) {
-      if (used_ + count > buffer_.size()) buffer_.resize(std::max(2 * buffer_.size(), used_ + count));
-      return buffer_.data() + used_;
+      if (!overflowed_ && used_ + count <= capacity_) return open_ = region_ + used_;
+      if (scratch_.size() < count) scratch_.resize(count);
+      return open_ = scratch_.data();
     }
-    void keep(std::size_t count) { used_ += count; }
+    void keep(std::size_t count) {
+      if (!overflowed_ && open_ == scratch_.data()) {
+        if (used_ + count <= capacity_) {
+          std::copy_n(scratch_.data(), count, region_ + used_);
+        } else {
+          overflowed_ = true;  // from here on only counted, for the rerun's region
+        }
+      }
+      used_ += count;
+    }
     // The open list is particle i's: sorts it and opens the next one.
     void close(std::uint32_t i) {
-      sort_small(buffer_.data() + list_begin_, buffer_.data() + used_);
-      counts_[i] = static_cast<std::uint32_t>(used_ - list_begin_);
-      closed_.push_back(i);
+      if (!overflowed_) sort_small(region_ + list_begin_, region_ + used_);
+      first_[i] = region_begin_ + list_begin_;
+      count_[i] = static_cast<std::uint32_t>(used_ - list_begin_);
       list_begin_ = used_;
     }
 
    private:
     friend class CsrBuilder;
-    void reset(std::uint32_t* counts) {
-      counts_ = counts;
-      closed_.clear();
+    void reset(NeighbourList& out, std::size_t region_begin) {
+      region_ = out.indices.data() + region_begin;
+      region_begin_ = region_begin;
+      first_ = out.first.data();
+      count_ = out.count.data();
       used_ = list_begin_ = 0;
+      overflowed_ = false;
     }
 
-    std::vector<std::uint32_t> buffer_;  // used as raw storage: grows, never shrinks
-    std::vector<std::uint32_t> closed_;  // the particle of each list in buffer_
+    std::size_t capacity_ = 0;              // the region's slots
+    std::uint32_t* region_ = nullptr;
+    std::size_t region_begin_ = 0;          // its first slot
+    std::uint32_t* open_ = nullptr;         // where the last room() pointed
     std::size_t used_ = 0, list_begin_ = 0;
-    std::uint32_t* counts_ = nullptr;    // by particle index, shared by all writers
+    bool overflowed_ = false;
+    std::vector<std::uint32_t> scratch_;    // candidates past the region's end
+    std::size_t* first_ = nullptr;          // by particle index, shared by all writers
+    std::uint32_t* count_ = nullptr;
   };
 
   // Builds the lists of particles 0..n-1. visit(item, writer) is called once for each item in
   // 0..items-1, in parallel; between them they must close every particle's list exactly once.
   template <class Visit>
   void build(std::size_t n, std::size_t items, Visit&& visit, NeighbourList& out) {
-    counts_.resize(n);
+    out.first.resize(n);
+    out.count.resize(n);
     const std::size_t max_threads = static_cast<std::size_t>(omp_get_max_threads());
     if (writers_.size() < max_threads) writers_.resize(max_threads);
-    for (Writer& w : writers_) w.reset(counts_.data());
     // Items are dealt round-robin in chunks of neighbouring items: each thread gets some of every
     // part of the domain, which balances uneven distributions, and the same items on every
-    // build, so its buffer stops growing once it has held its share.
+    // build, so that its region's size from the last build fits again.
     const std::size_t chunk = std::max<std::size_t>(1, items / (64 * max_threads));
-
+    bool overflowed = true;
+    while (overflowed) {  // twice at most while the thread count holds: the rerun's regions fit
+      lay_out_regions(out);
 #pragma omp parallel if (n >= min_particles_for_threads)
-    {
-      Writer& writer = writers_[static_cast<std::size_t>(omp_get_thread_num())];
+      {
+        Writer& writer = writers_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static, chunk)
-      for (std::size_t item = 0; item < items; ++item) visit(item, writer);
-    }
-
-    out.offsets.resize(n + 1);
-    out.offsets[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + counts_[i];
-    resize_with_headroom(out.indices, out.offsets[n]);
-
-#pragma omp parallel for schedule(static, 1) if (n >= min_particles_for_threads)
-    for (std::size_t t = 0; t < writers_.size(); ++t) {
-      const std::uint32_t* list = writers_[t].buffer_.data();
-      for (const std::uint32_t i : writers_[t].closed_) {
-        std::copy_n(list, counts_[i], out.indices.data() + out.offsets[i]);
-        list += counts_[i];
+        for (std::size_t item = 0; item < items; ++item) visit(item, writer);
+      }
+      overflowed = false;
+      out.pairs = 0;
+      for (Writer& w : writers_) {
+        overflowed |= w.overflowed_;
+        out.pairs += w.used_;
+        w.capacity_ = w.overflowed_ ? w.used_ : w.used_ + w.used_ / 16 + 64;
       }
     }
   }
@@ -122,8 +139,24 @@ class CsrBuilder {
     }
   }
 
-  std::vector<Writer> writers_;        // one per thread
-  std::vector<std::uint32_t> counts_;  // list length by particle index
+  // Consecutive regions of the writers' capacities, each from a cache line's boundary.
+  void lay_out_regions(NeighbourList& out) {
+    constexpr std::size_t line = 64 / sizeof(std::uint32_t);
+    std::size_t slots = 0;
+    for (const Writer& w : writers_) slots += (w.capacity_ + line - 1) / line * line;
+    if (slots > out.indices.capacity()) {  // without copying the old lists; room to grow, untouched
+      out.indices.clear();
+      out.indices.reserve(slots + slots / 8);
+    }
+    out.indices.resize(slots);
+    std::size_t begin = 0;
+    for (Writer& w : writers_) {
+      w.reset(out, begin);
+      begin += (w.capacity_ + line - 1) / line * line;
+    }
+  }
+
+  std::vector<Writer> writers_;  // one per thread
 };
 
 }  // namespace sph

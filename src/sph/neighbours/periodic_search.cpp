@@ -53,13 +53,18 @@ void PeriodicSearch::build(const SearchInput& in, NeighbourList& out) {
   inner_->build(SearchInput{x_, y_, h_, in.support}, extended_);
 
   // The particles' lists, images mapped back to their particles and re-sorted.
-  out.offsets.resize(n + 1);
-  out.offsets[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + extended_.of(i).size();
-  out.indices.resize(out.offsets[n]);
+  out.first.resize(n);
+  out.count.resize(n);
+  out.pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.first[i] = out.pairs;
+    out.count[i] = static_cast<std::uint32_t>(extended_.of(i).size());
+    out.pairs += out.count[i];
+  }
+  out.indices.resize(out.pairs);
 #pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* list = out.indices.data() + out.offsets[i];
+    std::uint32_t* list = out.indices.data() + out.first[i];
     const auto found = extended_.of(i);
     bool has_images = false;
     for (std::size_t k = 0; k < found.size(); ++k) {

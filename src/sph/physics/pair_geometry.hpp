@@ -47,13 +47,13 @@ class KernelPairGeometry final : public PairGeometry {
       }
     });
     if (data_ == PairData::recompute) return;
-    const std::size_t pairs = list.pair_count();
-    resize_with_headroom(F_, pairs);
-    if (columns.W) resize_with_headroom(W_, pairs);
-    if (columns.kernel_ratio) resize_with_headroom(ratio_, pairs);
+    const std::size_t slots = list.slot_count();
+    resize_with_headroom(F_, slots);
+    if (columns.W) resize_with_headroom(W_, slots);
+    if (columns.kernel_ratio) resize_with_headroom(ratio_, slots);
     parallel_for_particles(n, [&](std::size_t i) {
       const double inverse_hi = 1.0 / h_[i];
-      for (std::size_t k = list.offsets[i], end = list.offsets[i + 1]; k < end; ++k) {
+      for (std::size_t k = list.first[i], end = k + list.count[i]; k < end; ++k) {
         const Pair p = evaluate(i, list.indices[k], columns, inverse_hi);
         F_[k] = p.F;
         if (columns.W) W_[k] = p.W;
@@ -69,7 +69,7 @@ class KernelPairGeometry final : public PairGeometry {
       for (std::size_t k = 0; k < neighbours.size(); ++k) pairs[k] = evaluate(i, neighbours[k], columns, inverse_hi);
       return;
     }
-    const std::size_t first = list.offsets[i];
+    const std::size_t first = list.first[i];
     for (std::size_t k = 0; k < neighbours.size(); ++k) {
       const std::uint32_t j = neighbours[k];
       const auto [dx, dy] = separation(i, j);
@@ -110,7 +110,7 @@ class KernelPairGeometry final : public PairGeometry {
   double rho0_;
   PairData data_;
   std::vector<double> x_, y_, h_, spacing_, inverse_W_at_spacing_;
-  std::vector<double> F_, W_, ratio_;  // by pair in the list's order, when stored
+  std::vector<double> F_, W_, ratio_;  // by the list's slot, when stored
 };
 
 }  // namespace sph

@@ -65,7 +65,7 @@ template <class PairFunction>
 inline void for_each_pair(const PairGeometry& geometry, const NeighbourList& list, std::size_t i, PairColumns columns,
                           PairFunction&& pair) {
   constexpr std::size_t on_stack = 256;
-  const std::size_t count = list.offsets[i + 1] - list.offsets[i];
+  const std::size_t count = list.count[i];
   if (count <= on_stack) {
     alignas(4096) Pair pairs[on_stack];  // left uninitialised: pairs_of writes the first count
     geometry.pairs_of(i, list, columns, pairs);
