@@ -6,12 +6,15 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace sph {
 
 namespace {
 
-enum Cell : std::uint8_t { free_cell, claimed, outside, enclosed };
+// near_wall: free, within a wall particle's reach (the outside's flood starts there).
+enum Cell : std::uint8_t { free_cell, claimed, near_wall, outside, enclosed };
 
 }  // namespace
 
@@ -37,7 +40,7 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   // would pass 1.6e7 cells (a tiny daughter in a huge domain, a splash far above the tank: voids
   // smaller than a cell then go unseen); a periodic axis spans its length [origin, origin +
   // length) exactly. Walls beyond the margin cannot enclose what the margin's free cells do not
-  // already reach (10 B a cell: the tank's empty upper part would cost ~400 B a particle).
+  // already reach (5 B a cell: the tank's empty upper part would cost ~200 B a particle).
   const double margin = gap * s_max + 2.0 * s_min;
   const bool wrap_x = periodicity.lx > 0.0, wrap_y = periodicity.ly > 0.0;
   const double x0 = wrap_x ? x_origin : xa - margin, y0 = wrap_y ? y_origin : ya - margin;
@@ -48,13 +51,15 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   const CoverGrid g{x0, y0, wrap_x ? width / static_cast<double>(nx) : c, wrap_y ? height / static_cast<double>(ny) : c,
                nx, ny, wrap_x, wrap_y};
 
-  std::vector<std::uint8_t> cell(static_cast<std::size_t>(g.nx * g.ny), free_cell), near_wall(cell.size(), 0);
+  std::vector<std::uint8_t> cell(static_cast<std::size_t>(g.nx * g.ny), free_cell);
   for (std::size_t i = 0; i < n; ++i) {
     const double r = 0.5 * gap * particle_spacing(s.m[i], rho0);
     if (s.kind[i] == ParticleKind::fluid)
       g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) { cell[k] = claimed; });
     else
-      g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) { near_wall[k] = 1; });
+      g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) {
+        if (cell[k] == free_cell) cell[k] = near_wall;
+      });
   }
 
   // Marks every free cell 4-connected to the queued ones; returns how many it marked.
@@ -84,15 +89,16 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   for (std::size_t k = 0; k < cell.size(); ++k) {
     const long i = static_cast<long>(k % static_cast<std::size_t>(g.nx)), j = static_cast<long>(k / static_cast<std::size_t>(g.nx));
     const bool border = (!g.wrap_x && (i == 0 || i == g.nx - 1)) || (!g.wrap_y && (j == 0 || j == g.ny - 1));
-    if ((border || near_wall[k]) && cell[k] == free_cell) {
+    if ((border && cell[k] == free_cell) || cell[k] == near_wall) {
       cell[k] = outside;
       queue.push_back(k);
     }
   }
   flood(outside, nullptr);
 
-  // What is left free is enclosed: label each void, keep its area in cells.
-  std::vector<std::uint32_t> region(cell.size(), 0);
+  // What is left free is enclosed: label each void, keep its area in cells. The labels are kept
+  // by enclosed cell, sorted by cell (enclosed cells are few; a label a cell was 4 B).
+  std::vector<std::pair<std::size_t, std::uint32_t>> region_of;
   std::vector<std::size_t> region_cells{0}, members;
   for (std::size_t k = 0; k < cell.size(); ++k) {
     if (cell[k] != free_cell) continue;
@@ -100,8 +106,12 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
     queue.push_back(k);
     members.clear();
     region_cells.push_back(flood(enclosed, &members));
-    for (const std::size_t q : members) region[q] = static_cast<std::uint32_t>(region_cells.size() - 1);
+    for (const std::size_t q : members) region_of.emplace_back(q, static_cast<std::uint32_t>(region_cells.size() - 1));
   }
+  std::sort(region_of.begin(), region_of.end());
+  const auto region = [&](std::size_t k) {
+    return std::lower_bound(region_of.begin(), region_of.end(), std::pair<std::size_t, std::uint32_t>{k, 0})->second;
+  };
   map.void_regions = region_cells.size() - 1;
 
   // Depth below the outside: a chamfer distance (straight and diagonal steps, within 8 % of the
@@ -139,7 +149,8 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
       if (cell[k] == outside) map.borders_outside[i] = 1;
       if (cell[k] == enclosed) {
         map.borders_void[i] = 1;
-        if (region_cells[region[k]] > region_cells[best]) best = region[k];
+        const std::uint32_t label = region(k);
+        if (region_cells[label] > region_cells[best]) best = label;
       }
     });
     if (best != 0 && region_cells[best] > largest) {

@@ -34,8 +34,14 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
   double min_ratio = std::numeric_limits<double>::infinity();
   std::size_t clumped = 0, interior = 0, at_void = 0;
   double sum_density_error = 0.0, noise2 = 0.0;
-  double worst_kernel_sum = -1.0, worst_noise = -1.0, max_speed2 = -1.0;
-  std::vector<std::pair<std::size_t, double>> kernel_sums;  // (particle, sum) of the full-support fluid
+  double worst_noise = -1.0, max_speed2 = -1.0;
+  // The kernel sums of the full-support fluid, streamed (nothing kept by particle): their mean and
+  // spread by Welford's update (stable, and the sums are all near 1), and the two extremes, one of
+  // which is the farthest from the mean.
+  std::size_t kernel_sums = 0;
+  double kernel_sum_mean = 0.0, kernel_sum_m2 = 0.0;
+  double lowest_kernel_sum = std::numeric_limits<double>::infinity(), highest_kernel_sum = -lowest_kernel_sum;
+  ParticleAt lowest_kernel_sum_at, highest_kernel_sum_at;
   std::visit(
       [&](const auto& kernel) {
         for (std::size_t i = 0; i < s.size(); ++i) {
@@ -85,7 +91,13 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
           if (std::abs(deviation) > worst_noise) worst_noise = std::abs(deviation), d.density_outlier = particle_at(s, i);
           // Full support: the outside begins about gap/2 spacings past the last particles, whose
           // volumes reach half a spacing; the chamfer depth overestimates by up to 8 %.
-          if (voids.depth[i] >= 1.1 * support * s.h[i] + (0.5 * o.void_gap + 0.5) * s_i) kernel_sums.emplace_back(i, w_sum);
+          if (voids.depth[i] >= 1.1 * support * s.h[i] + (0.5 * o.void_gap + 0.5) * s_i) {
+            const double before = w_sum - kernel_sum_mean;
+            kernel_sum_mean += before / static_cast<double>(++kernel_sums);
+            kernel_sum_m2 += before * (w_sum - kernel_sum_mean);
+            if (w_sum < lowest_kernel_sum) lowest_kernel_sum = w_sum, lowest_kernel_sum_at = particle_at(s, i);
+            if (w_sum > highest_kernel_sum) highest_kernel_sum = w_sum, highest_kernel_sum_at = particle_at(s, i);
+          }
         }
       },
       o.kernel);
@@ -101,17 +113,11 @@ FlowDiagnostics measure_flow(const ParticleStore& s, const NeighbourList& list, 
   d.voids = voids.void_regions;
   if (voids.void_regions > 0) d.at_void = particle_at(s, voids.largest_void_particle);
   d.density_noise = std::sqrt(noise2 / fluid);
-  if (!kernel_sums.empty()) {
-    const double count = static_cast<double>(kernel_sums.size());
-    double mean = 0.0;
-    for (const auto& [i, w_sum] : kernel_sums) mean += w_sum;
-    mean /= count;
-    double variance = 0.0;  // two passes: the sums are all near 1
-    for (const auto& [i, w_sum] : kernel_sums) {
-      variance += (w_sum - mean) * (w_sum - mean);
-      if (std::abs(w_sum - mean) > worst_kernel_sum) worst_kernel_sum = std::abs(w_sum - mean), d.kernel_sum_outlier = particle_at(s, i);
-    }
-    d.kernel_sum_spread = std::sqrt(variance / count);
+  if (kernel_sums > 0) {
+    d.kernel_sum_spread = std::sqrt(kernel_sum_m2 / static_cast<double>(kernel_sums));
+    d.kernel_sum_outlier = highest_kernel_sum - kernel_sum_mean >= kernel_sum_mean - lowest_kernel_sum
+                               ? highest_kernel_sum_at
+                               : lowest_kernel_sum_at;
   }
   return d;
 }

@@ -23,35 +23,41 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
 
   const auto cell_start = grid_.cell_start();
   const std::size_t nx = grid_.nx(), ny = grid_.ny(), cells = grid_.cell_count();
-  cell_h_max_.resize(cells);
-#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
-  for (std::size_t c = 0; c < cells; ++c) {
-    double h = 0.0;
-    for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) h = std::max(h, particles_.h[k]);
-    cell_h_max_[c] = h;
-  }
   const double cell = grid_.cell_size(), support = in.support;
-  // No pair reaches further than support * h_max: `widest` cells. near_h_max_[c] is the largest h
-  // within that many cells of c (a max filter, by rows then by columns), which bounds the h of
-  // every possible neighbour of c's particles.
-  const auto widest = static_cast<std::size_t>(std::ceil(support * h_max / cell));
-  row_h_max_.resize(cells);
-  near_h_max_.resize(cells);
+  // With one h every neighbour is in the 3 x 3 block (the cells are no smaller than the cutoff),
+  // and the cells' h bounds below are not needed: 24 B a cell, as much as 39 B a particle of a
+  // dam break, whose grid spans the whole tank.
+  const bool one_h = h_min == h_max;
+  if (!one_h) {
+    cell_h_max_.resize(cells);
 #pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::size_t cx = c % nx, row = c - cx;
-    double h = 0.0;
-    for (std::size_t col = cx > widest ? cx - widest : 0; col <= std::min(cx + widest, nx - 1); ++col)
-      h = std::max(h, cell_h_max_[row + col]);
-    row_h_max_[c] = h;
-  }
+    for (std::size_t c = 0; c < cells; ++c) {
+      double h = 0.0;
+      for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) h = std::max(h, particles_.h[k]);
+      cell_h_max_[c] = h;
+    }
+    // No pair reaches further than support * h_max: `widest` cells. near_h_max_[c] is the largest
+    // h within that many cells of c (a max filter, by rows then by columns), which bounds the h of
+    // every possible neighbour of c's particles.
+    const auto widest = static_cast<std::size_t>(std::ceil(support * h_max / cell));
+    row_h_max_.resize(cells);
+    near_h_max_.resize(cells);
 #pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::size_t cx = c % nx, cy = c / nx;
-    double h = 0.0;
-    for (std::size_t row = cy > widest ? cy - widest : 0; row <= std::min(cy + widest, ny - 1); ++row)
-      h = std::max(h, row_h_max_[row * nx + cx]);
-    near_h_max_[c] = h;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::size_t cx = c % nx, row = c - cx;
+      double h = 0.0;
+      for (std::size_t col = cx > widest ? cx - widest : 0; col <= std::min(cx + widest, nx - 1); ++col)
+        h = std::max(h, cell_h_max_[row + col]);
+      row_h_max_[c] = h;
+    }
+#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::size_t cx = c % nx, cy = c / nx;
+      double h = 0.0;
+      for (std::size_t row = cy > widest ? cy - widest : 0; row <= std::min(cy + widest, ny - 1); ++row)
+        h = std::max(h, row_h_max_[row * nx + cx]);
+      near_h_max_[c] = h;
+    }
   }
   // Binning rounds by a few ulps of the cell coordinate; the grid's cells are larger than asked by
   // 8 epsilon (q_max + 1) for that, and the gap between two cells is taken that much smaller, so
@@ -72,11 +78,13 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
       [&](std::size_t item, CsrBuilder::Writer& writer) {
         if (cell_start[item] == cell_start[item + 1]) return;
         const std::size_t cx = item % nx, cy = item / nx;
-        const double h_cell = cell_h_max_[item];
+        const double h_cell = one_h ? h_max : cell_h_max_[item];
         // How many cells away a neighbour can be (at least 1: the cells are no smaller than the
         // smallest cutoff); a cell among cells like it needs its 3 x 3 block.
-        const std::size_t reach = std::max<std::size_t>(
-            1, static_cast<std::size_t>(std::ceil(pair_cutoff(h_cell, near_h_max_[item], support) / cell)));
+        const std::size_t reach =
+            one_h ? 1
+                  : std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(
+                                                 pair_cutoff(h_cell, near_h_max_[item], support) / cell)));
         const std::size_t x_lo = cx > reach ? cx - reach : 0, x_hi = std::min(cx + reach, nx - 1);
         const std::size_t y_lo = cy > reach ? cy - reach : 0, y_hi = std::min(cy + reach, ny - 1);
         Runs& runs = runs_[static_cast<std::size_t>(omp_get_thread_num())];

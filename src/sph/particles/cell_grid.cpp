@@ -12,10 +12,12 @@ namespace sph {
 void BucketSort::sort(std::span<const std::uint32_t> bucket_of, std::size_t buckets) {
   const std::size_t n = bucket_of.size();
   // Every thread clears and scans counters for all buckets, so a thread pays off only with enough
-  // items, and many per bucket; the cap also keeps the counters' memory O(n).
+  // items, and many per bucket; the cap also keeps the counters within 4 B an item. (A dam break's
+  // grid spans the tank: 1.6 cells a particle, so its sorts are serial. At 10^6 particles that
+  // costs 12 ms a sort against 8.5 on two threads, and saves 13 B a particle for each grid.)
   constexpr std::size_t min_items_per_thread = 8192;
   const std::size_t threads =
-      std::clamp<std::size_t>(std::min(n / min_items_per_thread, 4 * n / std::max<std::size_t>(buckets, 1)), 1,
+      std::clamp<std::size_t>(std::min(n / min_items_per_thread, n / std::max<std::size_t>(buckets, 1)), 1,
                               static_cast<std::size_t>(omp_get_max_threads()));
   order_.resize(n);
   bucket_start_.resize(buckets + 1);

@@ -1,7 +1,10 @@
 #include "sph/particles/particle_store.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
@@ -72,11 +75,13 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
   const std::size_t n = size();
   if (order.size() != n) throw std::invalid_argument("ParticleStore::reorder: order size != particle count");
   for_each_field([&](std::string_view, auto& values) {
-    using Vector = std::remove_reference_t<decltype(values)>;
-    Vector& gathered = std::get<Vector>(scratch_);
-    gathered.resize(n);
+    using Value = typename std::remove_reference_t<decltype(values)>::value_type;
+    static_assert(std::is_trivially_copyable_v<Value> && alignof(Value) <= alignof(std::max_align_t));
+    if (scratch_.size() < n * sizeof(Value)) scratch_.resize(n * sizeof(Value));
+    // An array of bytes provides storage for implicit-lifetime objects (C++20).
+    Value* gathered = reinterpret_cast<Value*>(scratch_.data());
     for (std::size_t i = 0; i < n; ++i) gathered[i] = values[order[i]];
-    values.swap(gathered);
+    std::copy_n(gathered, n, values.begin());
   });
 }
 

@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
-#include <tuple>
 #include <vector>
 
 namespace sph {
@@ -155,11 +154,9 @@ class ParticleStore {
 
   bool enabled_[static_cast<std::size_t>(OptionalField::count)] = {};
   std::uint64_t next_id_ = 0;
-  // Gather buffers for reorder(), one per field type; swapped with the fields so that capacity
-  // is reused and a reorder allocates nothing once the store has reached its size.
-  std::tuple<std::vector<double>, std::vector<ParticleKind>, std::vector<std::uint8_t>,
-             std::vector<std::uint64_t>>
-      scratch_;
+  // reorder()'s gather buffer, shared by the fields of every type (8 B a particle, where one
+  // buffer a type was 18): each field is gathered into it and copied back.
+  std::vector<std::byte> scratch_;
 };
 
 }  // namespace sph
