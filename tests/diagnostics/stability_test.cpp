@@ -117,6 +117,21 @@ TEST(StabilityMeasures, HoleIsAnEnclosedVoid) {
   EXPECT_LT(std::hypot(f.at_void.x - 0.15, f.at_void.y - 0.15), 3.5 * dp);
 }
 
+// Two holes, of radius 8 dp and 3 dp, in a 50 x 50 block: two voids, the larger one's free
+// cells spanning whole blocks of the finder's grid (8 x 8 cells of dp/2), which the enclosed
+// flood must store; the largest void is the larger hole.
+TEST(StabilityMeasures, HolesWiderThanTheGridsBlocksAreVoids) {
+  std::vector<Particle> p;
+  for (const Particle& q : block(50))
+    if (std::hypot(q.x - 0.18, q.y - 0.2) > 8.0 * dp && std::hypot(q.x - 0.38, q.y - 0.38) > 3.0 * dp) p.push_back(q);
+  const FlowDiagnostics f = measure(p);
+  EXPECT_EQ(f.voids, 2u);
+  EXPECT_GT(f.void_fraction, 0.0);
+  EXPECT_LT(f.void_fraction, 0.1);  // the two rings' particles among ~2,000 interior ones
+  ASSERT_TRUE(f.at_void.known());
+  EXPECT_LT(std::hypot(f.at_void.x - 0.18, f.at_void.y - 0.2), 9.5 * dp);
+}
+
 // Water in the lower half of a closed box: the head space touches the walls, so it is outside.
 TEST(StabilityMeasures, ClosedBoxHeadSpaceIsNotAVoid) {
   const FlowDiagnostics f = measure(block(20, 40));
