@@ -99,12 +99,24 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   const auto row = [&](std::size_t k) { return static_cast<long>(k / static_cast<std::size_t>(g.nx)); };
 
   BlockedCells cells(g);
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.kind[i] == ParticleKind::fluid)
-      g.for_cells_within(s.x[i], s.y[i], 0.5 * gap * particle_spacing(s.m[i], rho0), [&](std::size_t k) {
-        cells.store(column(k), row(k), free_cell);
-        cells.word(column(k), row(k)) = claimed;
-      });
+  const auto for_fluid_claims = [&](auto&& f) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.kind[i] == ParticleKind::fluid)
+        g.for_cells_within(s.x[i], s.y[i], 0.5 * gap * particle_spacing(s.m[i], rho0),
+                           [&](std::size_t k) { f(column(k), row(k)); });
+  };
+  // The fluid's blocks are counted first, so that their words are allocated once (growing by
+  // doubling would hold up to three times as many at its peak).
+  std::size_t fluid_blocks = 0;
+  for_fluid_claims([&](long i, long j) {
+    if (std::uint32_t& b = cells.block_of(i, j); b == BlockedCells::whole_free) b = 0, ++fluid_blocks;
+  });
+  std::fill(cells.block.begin(), cells.block.end(), BlockedCells::whole_free);
+  cells.words.reserve(fluid_blocks * BlockedCells::side * BlockedCells::side);
+  for_fluid_claims([&](long i, long j) {
+    cells.store(i, j, free_cell);
+    cells.word(i, j) = claimed;
+  });
   for (std::size_t i = 0; i < n; ++i)
     if (s.kind[i] != ParticleKind::fluid)
       g.for_cells_within(s.x[i], s.y[i], 0.5 * gap * particle_spacing(s.m[i], rho0), [&](std::size_t k) {
