@@ -354,25 +354,29 @@ TEST(FindNeighboursInRun, MatchesWithinSupport) {
   }
 }
 
-// The counting sort behind the cell grid and the quadtree: stable, on one thread or two.
+// The counting sort behind the cell grid and the quadtree: stable, on one thread or two, and with
+// more buckets than items (a tank's grid), where it sorts in place on one.
 TEST(BucketSort, StableOnOneAndTwoThreads) {
-  std::mt19937 rng(6);
-  std::vector<std::uint32_t> bucket_of(50000);
-  for (auto& b : bucket_of) b = static_cast<std::uint32_t>(rng() % 700);
-  std::vector<std::uint32_t> expected(bucket_of.size());
-  std::iota(expected.begin(), expected.end(), 0u);
-  std::stable_sort(expected.begin(), expected.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return bucket_of[a] < bucket_of[b]; });
   const int threads = omp_get_max_threads();
-  for (const int t : {1, 2}) {
-    omp_set_num_threads(t);
-    BucketSort sort;
-    sort.sort(bucket_of, 700);
-    ASSERT_TRUE(std::equal(sort.order().begin(), sort.order().end(), expected.begin(), expected.end()));
-    ASSERT_EQ(sort.bucket_start().size(), 701u);
-    for (std::size_t b = 0; b < 700; ++b)
-      for (std::uint32_t k = sort.bucket_start()[b]; k < sort.bucket_start()[b + 1]; ++k)
-        ASSERT_EQ(bucket_of[sort.order()[k]], b);
+  for (const std::size_t buckets : {700u, 120000u}) {
+    std::mt19937 rng(6);
+    std::vector<std::uint32_t> bucket_of(50000);
+    for (auto& b : bucket_of) b = static_cast<std::uint32_t>(rng() % buckets);
+    std::vector<std::uint32_t> expected(bucket_of.size());
+    std::iota(expected.begin(), expected.end(), 0u);
+    std::stable_sort(expected.begin(), expected.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return bucket_of[a] < bucket_of[b]; });
+    for (const int t : {1, 2}) {
+      omp_set_num_threads(t);
+      BucketSort sort;
+      sort.sort(bucket_of, buckets);
+      ASSERT_TRUE(std::equal(sort.order().begin(), sort.order().end(), expected.begin(), expected.end()));
+      ASSERT_EQ(sort.bucket_start().size(), buckets + 1);
+      for (std::size_t b = 0; b < buckets; ++b)
+        for (std::uint32_t k = sort.bucket_start()[b]; k < sort.bucket_start()[b + 1]; ++k)
+          ASSERT_EQ(bucket_of[sort.order()[k]], b);
+      ASSERT_EQ(sort.bucket_start()[buckets], bucket_of.size());
+    }
   }
   omp_set_num_threads(threads);
 }

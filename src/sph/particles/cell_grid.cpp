@@ -13,14 +13,26 @@ void BucketSort::sort(std::span<const std::uint32_t> bucket_of, std::size_t buck
   const std::size_t n = bucket_of.size();
   // Every thread clears and scans counters for all buckets, so a thread pays off only with enough
   // items, and many per bucket; the cap also keeps the counters within 4 B an item. (A dam break's
-  // grid spans the tank: 1.6 cells a particle, so its sorts are serial. At 10^6 particles that
-  // costs 12 ms a sort against 8.5 on two threads, and saves 13 B a particle for each grid.)
+  // grid spans the tank: 1.6 cells a particle, so its sorts are serial and in place. At 10^6
+  // particles that costs 12 ms a sort against 8.5 on two threads, and saves 13 B a particle for
+  // each grid.)
   constexpr std::size_t min_items_per_thread = 8192;
   const std::size_t threads =
       std::clamp<std::size_t>(std::min(n / min_items_per_thread, n / std::max<std::size_t>(buckets, 1)), 1,
                               static_cast<std::size_t>(omp_get_max_threads()));
   order_.resize(n);
   bucket_start_.resize(buckets + 1);
+  if (threads == 1) {
+    // In place: bucket_start_ counts, then holds each bucket's next free place (its start
+    // shifted back by one bucket after the scatter), so that no counter array is needed.
+    std::fill(bucket_start_.begin(), bucket_start_.end(), 0u);
+    for (const std::uint32_t b : bucket_of) ++bucket_start_[b + 1];
+    for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+    for (std::size_t i = 0; i < n; ++i) order_[bucket_start_[bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t b = buckets; b > 0; --b) bucket_start_[b] = bucket_start_[b - 1];
+    bucket_start_[0] = 0;
+    return;
+  }
   thread_offsets_.resize(threads * buckets);
 
 #pragma omp parallel num_threads(static_cast<int>(threads))
