@@ -189,17 +189,28 @@ TEST(RunEstimate, CountsAndRefusals) {
   RunEstimate huge = e;  // 2e8 particles, as --set resolution=1e4 asks for
   huge.fluid_particles *= 62500;
   huge.memory_bytes *= 62500;
+  huge.memory_recomputed *= 62500;
   EXPECT_THROW(refuse_if_too_big(huge, 24e9, 1e12), SceneError);
+  // Between the stored and the recomputed estimate, pair_data is what to change.
+  EXPECT_LT(e.memory_recomputed, 0.75 * e.memory_bytes);
+  try {
+    refuse_if_too_big(e, 0.5 * (e.memory_bytes + e.memory_recomputed), 1e12);
+    ADD_FAILURE() << "a run that fits only recomputed was accepted";
+  } catch (const SceneError& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind("'pair_data': the run would need about", 0), 0u) << what;
+    EXPECT_NE(what.find("with pair_data: recompute it would need about"), std::string::npos) << what;
+  }
   EXPECT_THROW(refuse_if_too_big(e, 24e9, 1e6), SceneError);  // 53 MB of output, 1 MB allowed
   EXPECT_NO_THROW(refuse_if_too_big(e, 24e9, 1e9));
   // The parser refuses it at once (before its checks fill the regions), naming the key and the
-  // parameter behind it; so does every command that reads the scene. (2e10 particles: 19 TB.)
+  // parameter behind it; so does every command that reads the scene. (2e10 particles: 14 TB.)
   try {
     parse_scene(yaml, "dam_break", {"resolution=1e5"});
     ADD_FAILURE() << "2e10 particles accepted";
   } catch (const SceneError& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find("'dp': the run would need about 1.94e+04 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("'dp': the run would need about 1.45e+04 GB"), std::string::npos) << what;
     EXPECT_NE(what.find("resolution = 1e5 = 100000 (--set)"), std::string::npos) << what;
   }
 }

@@ -18,11 +18,12 @@ namespace sph {
 
 namespace {
 
-// Bytes of a run per particle: 460 for the fields, 8 per neighbour (the list's index and the
-// search's copy of it) and 8 more per neighbour for each kernel column the search stores
-// (pair_data: store), from the peak RSS of the plain dam break at 10^6 particles (Wendland,
-// recomputed: 630 B with 21 neighbours; Gaussian, F stored: 1,117 B with 48, estimated 1,225).
-constexpr double bytes_per_particle = 460.0, bytes_per_neighbour = 8.0, bytes_per_stored_column = 8.0;
+// Bytes of a run per particle: 310 for the fields and buffers, 3.5 per neighbour (the list) and 8
+// more per neighbour for each kernel column the search stores (pair_data: store), fitted to the
+// peak RSS of the plain dam break at 10^6 particles, by pi (reach / dp)^2 neighbours: Wendland
+// (21.2) recomputed 381 B, stored 549 (estimated 552); Gaussian (47.8) recomputed 473 (475),
+// stored 841 (858).
+constexpr double bytes_per_particle = 310.0, bytes_per_neighbour = 3.5, bytes_per_stored_column = 8.0;
 // A VTK frame: 80 B a particle measured on the default dam break (zlib-compressed); 100 with margin.
 constexpr double vtk_bytes_per_particle = 100.0;
 constexpr double picture_bytes = 150e3, movie_frame_bytes = 30e3, row_bytes = 1e3;
@@ -84,6 +85,7 @@ RunEstimate estimate_run(const Scene& scene) {
                 (o.density == DensityForm::summation)
           : 0.0;
   e.memory_bytes = e.particles() * (bytes_per_particle + (bytes_per_neighbour + bytes_per_stored_column * stored_columns) * e.neighbours);
+  e.memory_recomputed = e.particles() * (bytes_per_particle + bytes_per_neighbour * e.neighbours);
   // h = 1.3 dp gives 21 - 48 neighbours; far more, and h_over_dp is what to change.
   if (e.memory_key.empty()) e.memory_key = e.neighbours > 150 ? "h_over_dp" : "dp";
   char reason[200];
@@ -125,6 +127,10 @@ double available_disk_bytes(const std::filesystem::path& dir) {
 }
 
 void refuse_if_too_big(const RunEstimate& e, double memory_bytes, double disk_bytes) {
+  if (e.memory_bytes > memory_bytes && e.memory_recomputed <= memory_bytes)
+    throw SceneError("'pair_data': the run would need about " + format_bytes(e.memory_bytes) + " of memory (" +
+                     e.memory_reason + ", their kernel values stored) and " + format_bytes(memory_bytes) +
+                     " is available; with pair_data: recompute it would need about " + format_bytes(e.memory_recomputed));
   if (e.memory_bytes > memory_bytes)
     throw SceneError("'" + e.memory_key + "': the run would need about " + format_bytes(e.memory_bytes) + " of memory (" +
                      e.memory_reason + ") and " + format_bytes(memory_bytes) + " is available");

@@ -20,6 +20,7 @@ struct RunEstimate {
   double split_daughters = 0;      // the most splitting can add (every particle in a zone split)
   double neighbours = 0;           // per particle: pi (kernel reach / dp)^2
   double memory_bytes = 0;         // peak, every field and the neighbour data
+  double memory_recomputed = 0;    // the same with pair_data: recompute (nothing kept by pair)
   double frames = 0;               // output times: diagnostics rows, VTK frames
   double disk_bytes = 0;           // VTK frames, pictures, movie, tables
   // What drives the memory most, as the scene key to change: "dp", "walls.2.layers", ...
@@ -35,7 +36,8 @@ RunEstimate estimate_run(const Scene& scene);
 double available_memory_bytes();
 double available_disk_bytes(const std::filesystem::path& dir);
 
-// Throws SceneError with the numbers and the key behind them when the estimate exceeds either.
+// Throws SceneError with the numbers and the key behind them when the estimate exceeds either
+// (pair_data, where recomputing the kernel values would fit).
 void refuse_if_too_big(const RunEstimate& estimate, double memory_bytes, double disk_bytes);
 
 }  // namespace sph
