@@ -32,7 +32,7 @@ struct BlockedCells {
   static constexpr std::uint32_t whole_free = ~0u, whole_near_wall = ~0u - 1, whole_outside = ~0u - 2;
 
   explicit BlockedCells(const CoverGrid& grid)
-      : g(grid), blocks_x(grid.nx / side), block(static_cast<std::size_t>(blocks_x * (grid.ny / side)), whole_free) {}
+      : blocks_x(grid.nx / side), block(static_cast<std::size_t>(blocks_x * (grid.ny / side)), whole_free) {}
 
   static bool whole(std::uint32_t b) { return b >= whole_outside; }
   std::uint32_t& block_of(long i, long j) { return block[static_cast<std::size_t>((j / side) * blocks_x + i / side)]; }
@@ -51,7 +51,6 @@ struct BlockedCells {
     return whole(b) ? outside : words[b + offset(i, j)];
   }
 
-  const CoverGrid& g;
   long blocks_x;
   std::vector<std::uint32_t> block;  // by block: its first word, or whole_*
   std::vector<Word> words;
@@ -98,12 +97,13 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   const auto column = [&](std::size_t k) { return static_cast<long>(k % static_cast<std::size_t>(g.nx)); };
   const auto row = [&](std::size_t k) { return static_cast<long>(k / static_cast<std::size_t>(g.nx)); };
 
+  const auto claim_radius = [&](std::size_t i) { return 0.5 * gap * particle_spacing(s.m[i], rho0); };
+
   BlockedCells cells(g);
   const auto for_fluid_claims = [&](auto&& f) {
     for (std::size_t i = 0; i < n; ++i)
       if (s.kind[i] == ParticleKind::fluid)
-        g.for_cells_within(s.x[i], s.y[i], 0.5 * gap * particle_spacing(s.m[i], rho0),
-                           [&](std::size_t k) { f(column(k), row(k)); });
+        g.for_cells_within(s.x[i], s.y[i], claim_radius(i), [&](std::size_t k) { f(column(k), row(k)); });
   };
   // The fluid's blocks are counted first, so that their words are allocated once (growing by
   // doubling would hold up to three times as many at its peak).
@@ -119,7 +119,7 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   });
   for (std::size_t i = 0; i < n; ++i)
     if (s.kind[i] != ParticleKind::fluid)
-      g.for_cells_within(s.x[i], s.y[i], 0.5 * gap * particle_spacing(s.m[i], rho0), [&](std::size_t k) {
+      g.for_cells_within(s.x[i], s.y[i], claim_radius(i), [&](std::size_t k) {
         std::uint32_t& b = cells.block_of(column(k), row(k));
         if (BlockedCells::whole(b)) {
           b = BlockedCells::whole_near_wall;
@@ -256,7 +256,7 @@ VoidMap find_enclosed_voids(const ParticleStore& s, double rho0, double gap, Per
   std::size_t largest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != ParticleKind::fluid) continue;
-    const double r = 0.5 * gap * particle_spacing(s.m[i], rho0) + std::max(g.cx, g.cy);
+    const double r = claim_radius(i) + std::max(g.cx, g.cy);
     std::size_t best = 0;
     g.for_cells_within(s.x[i], s.y[i], r, [&](std::size_t k) {
       const long a = column(k), b = row(k);

@@ -6,7 +6,7 @@
 //              F (and W, f_ij where a pass reads them), 8 B a column a pair; the passes recompute
 //              only the separation, which was two thirds of the old table (dx, dy, F, f_ij);
 //   recompute  every pass computes r and the kernel for each directed pair it reads: nothing by
-//              pair is kept beyond the neighbour list (half the memory of a large run).
+//              pair is kept beyond the neighbour list (a third less memory in a large run).
 // x_i - x_j is exactly -(x_j - x_i), and r, 1/h_ij and the spacings are symmetric, so the pairs
 // (i, j) and (j, i) are exactly antisymmetric, and the two ways give the same bits.
 

@@ -670,8 +670,8 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   }
   o.sort_interval = top.integer("sort_interval", 20);
   require(o.sort_interval >= 0, top, "sort_interval", "must be >= 0 (0: never re-sort)");
-  // store: 1.1x the step time of the old full table (dx, dy were most of it); recompute: half the
-  // memory of a large run, at 1.2 - 1.4x the step time (1.7x for the Gaussian's exp): docs/performance.md.
+  // store: 1.1x the step time of the old full table (dx, dy were most of it); recompute: a third
+  // less memory in a large run, at 1.2 - 1.4x the step time (1.7x for the Gaussian's exp): docs/performance.md.
   o.pair_data = top.choice("pair_data", {"store", "recompute"}, "store") == "store" ? PairData::store : PairData::recompute;
 
   scene.end_time = top.number("end_time", 1.0);
