@@ -87,17 +87,16 @@ class LindShifting final : public ParticleShifting {
     const Eigen::Vector3d phi_i(s.rho[i], s.vx[i], s.vy[i]);
     for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {
       const Eigen::Vector2d x(p.dx, p.dy);
-      const Eigen::Vector2d grad_w = p.F * x;
-      const double V = volume_[p.j];
-      B -= V * p.F * x * x.transpose();  // x_ji (x) grad W = -F x_ij x_ij^T
-      grad_c += V * grad_w;
-      if constexpr (kTensile) grad_c_tensile += V * (1.0 + o_.R * integer_power(p.kernel_ratio, o_.n)) * grad_w;
-      differences += V * grad_w * (Eigen::Vector3d(s.rho[p.j], s.vx[p.j], s.vy[p.j]) - phi_i).transpose();
+      const Eigen::Vector2d v_grad_w = (volume_[p.j] * p.F) * x;  // V_j grad_i W_ij
+      B -= v_grad_w * x.transpose();                               // x_ji (x) grad W = -F x_ij x_ij^T
+      grad_c += v_grad_w;
+      if constexpr (kTensile) grad_c_tensile += (1.0 + o_.R * integer_power(p.kernel_ratio, o_.n)) * v_grad_w;
+      differences += v_grad_w * (Eigen::Vector3d(s.rho[p.j], s.vx[p.j], s.vy[p.j]) - phi_i).transpose();
     });
     if constexpr (!kTensile) grad_c_tensile = grad_c;
     const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>().computeDirect(B, Eigen::EigenvaluesOnly).eigenvalues()(0);
     if (!(lambda >= splash_lambda)) return {};
-    const double speed = std::hypot(s.vx[i], s.vy[i]);
+    const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
     Shift shift;
     shift.dr = -o_.A * s.h[i] * speed * dt * grad_c_tensile;
     const Eigen::Matrix2d L = B.inverse();

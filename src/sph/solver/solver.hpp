@@ -173,6 +173,8 @@ class Solver final : private StepServices {
   double drained_mass() const { return static_cast<double>(drained_mass_); }
   double escaped_mass() const { return static_cast<double>(escaped_mass_); }
   const SolverOptions& options() const { return options_; }
+  // The last search's lists; a wall or outlet particle's holds only its fluid neighbours unless
+  // the density is by summation (build_neighbours).
   const NeighbourList& neighbours() const { return neighbours_; }
   // The stages of one step ("drift 1/2", "search", "evaluate forces", ...) and the passes of each
   // group ("forces: momentum(pressure, newtonian_stress)"), in order.

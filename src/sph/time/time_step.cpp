@@ -25,11 +25,11 @@ TimeStepChoice choose_time_step(const ParticleStore& s, const TimeStepOptions& o
   double acoustic = inf, force2 = inf, h_min = inf;
 #pragma omp parallel for reduction(min : acoustic, force2, h_min) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
-    const double speed = std::hypot(s.vx[i], s.vy[i]);
+    const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
     acoustic = std::min(acoustic, s.h[i] / (eos.sound_speed(s.rho[i]) + speed));
     h_min = std::min(h_min, s.h[i]);
     if (has_acceleration && s.kind[i] == ParticleKind::fluid) {
-      const double a = std::hypot(s.ax[i], s.ay[i]);
+      const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i]);
       if (a > 0.0) force2 = std::min(force2, s.h[i] / a);
     }
   }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sph/particles/particle_store.hpp"
+#include "sph/physics/integer_power.hpp"
 #include "sph/physics/pair_traversal.hpp"
 
 namespace sph {
@@ -45,13 +46,6 @@ std::string pass_name(std::string_view pass) {
   ((name += Terms::name, name += ", "), ...);
   name.resize(name.size() - 2);
   return name + ')';
-}
-
-// x^n for a small whole n (the exponents of (21) and (22)).
-inline double integer_power(double x, int n) {
-  double p = 1.0;
-  for (int k = 0; k < n; ++k) p *= x;
-  return p;
 }
 
 }  // namespace sph
