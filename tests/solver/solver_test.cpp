@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -199,6 +200,45 @@ TEST(Solver, StepsAllocateNothingOnceWarm) {
     EXPECT_EQ(test_support::heap_allocations(), before) << sets.front();
   }
   omp_set_num_threads(omp_get_num_procs());
+}
+
+// No pass but summation density reads a pair of two boundary particles (continuity.hpp), so their
+// lists hold only their fluid neighbours, and the fluid's lists keep their wall neighbours; with
+// summation density, which sums a wall particle's walls too, the lists are whole. Either way j
+// is in i's list exactly when i is in j's.
+TEST(Solver, WallListsHoldTheirWallNeighboursOnlyWhenTheDensityIsSummed) {
+  struct Counts {
+    std::size_t wall_wall = 0, wall_fluid = 0, fluid_wall = 0, asymmetric = 0;
+  };
+  auto count = [](const std::string& yaml, const std::vector<std::string>& sets) {
+    Scene scene = parse_scene(yaml, "scene", sets);
+    BuiltScene built = build_scene(scene);
+    const ParticleStore& s = built.particles;
+    Solver solver(built.particles, built.solver);
+    solver.step();
+    const NeighbourList& list = solver.neighbours();
+    Counts c;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (const std::uint32_t j : list.of(i)) {
+        const bool wall_i = s.kind[i] != ParticleKind::fluid, wall_j = s.kind[j] != ParticleKind::fluid;
+        c.wall_wall += wall_i && wall_j;
+        c.wall_fluid += wall_i && !wall_j;
+        c.fluid_wall += !wall_i && wall_j;
+        const auto back = list.of(j);
+        c.asymmetric += std::find(back.begin(), back.end(), static_cast<std::uint32_t>(i)) == back.end();
+      }
+    return c;
+  };
+  const Counts continuity = count(hydrostatic_scene(0.02), {});
+  EXPECT_EQ(continuity.wall_wall, 0u);
+  EXPECT_GT(continuity.wall_fluid, 0u);
+  EXPECT_EQ(continuity.wall_fluid, continuity.fluid_wall);
+  EXPECT_EQ(continuity.asymmetric, 0u);
+  // A channel between two walls, periodic along it: no free surface, so summation is accepted.
+  const Counts summation = count(std::string(find_builtin_scene("poiseuille")->yaml), {"density=summation"});
+  EXPECT_GT(summation.wall_wall, 0u);
+  EXPECT_GT(summation.wall_fluid, 0u);
+  EXPECT_EQ(summation.asymmetric, 0u);
 }
 
 TEST(Solver, PipelineHoldsOnlyTheEnabledPasses) {

@@ -65,8 +65,8 @@ class PairGeometry {
 // since any load of a neighbour's field might alias them (both double), every pair stored and
 // reloaded them, a chain through memory (shifting 173 -> 136 ns a particle once inlined).
 template <class PairFunction>
-[[gnu::always_inline]] inline void for_each_pair(const PairGeometry& geometry, const NeighbourList& list, std::size_t i, PairColumns columns,
-                          PairFunction&& pair) {
+[[gnu::always_inline]] inline void for_each_pair(const PairGeometry& geometry, const NeighbourList& list, std::size_t i,
+                                                 PairColumns columns, PairFunction&& pair) {
   constexpr std::size_t on_stack = 256;
   const std::size_t count = list.count[i];
   if (count <= on_stack) {
