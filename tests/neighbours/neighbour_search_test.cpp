@@ -432,5 +432,37 @@ TEST(NeighbourCount, InteriorLatticeParticleHasTwentyNeighbours) {
   EXPECT_EQ(list.of(10 * 21 + 10).size(), 20u);
 }
 
+// A block of water and, after it in the store, as many particles with no neighbour (a dam break's
+// walls above the water, in cell order): equal particle counts would give one thread 95 % of the
+// pairs. The shares cover the particles in order, and each holds its part of the work (a pair
+// or a particle one unit) to within one block of the densest particles.
+TEST(NeighbourList, SharesHoldEqualWorkAndCoverEveryParticleOnce) {
+  Cloud c = lattice(40, 40, 1.0, 1.3);
+  for (int k = 0; k < 1600; ++k) c.add(100.0 + 10.0 * k, 0.0, 1.3);
+  LinkedCellSearch search;
+  NeighbourList list;
+  search.build(c.input(2.0), list);
+  std::size_t work = 0, densest = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    work += list.count[i] + 1;
+    densest = std::max<std::size_t>(densest, list.count[i] + 1);
+  }
+  ASSERT_EQ(work, list.pair_count() + list.size());
+  for (const std::size_t parts : {1u, 2u, 3u, 7u}) {
+    std::size_t next = 0;
+    for (std::size_t part = 0; part < parts; ++part) {
+      const auto [begin, end] = list.share(part, parts);
+      EXPECT_EQ(begin, next) << parts << " parts, part " << part;
+      std::size_t share_work = 0;
+      for (std::size_t i = begin; i < end; ++i) share_work += list.count[i] + 1;
+      EXPECT_NEAR(static_cast<double>(share_work), static_cast<double>(work) / static_cast<double>(parts),
+                  static_cast<double>(NeighbourList::block * densest))
+          << parts << " parts, part " << part;
+      next = end;
+    }
+    EXPECT_EQ(next, list.size()) << parts << " parts";
+  }
+}
+
 }  // namespace
 }  // namespace sph

@@ -97,13 +97,12 @@ class CsrBuilder {
         for (std::size_t item = 0; item < items; ++item) visit(item, writer);
       }
       overflowed = false;
-      out.pairs = 0;
       for (Writer& w : writers_) {
         overflowed |= w.overflowed_;
-        out.pairs += w.used_;
         w.capacity_ = w.overflowed_ ? w.used_ : w.used_ + w.used_ / 16 + 64;
       }
     }
+    out.count_pairs();
   }
 
  private:

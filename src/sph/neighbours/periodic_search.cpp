@@ -73,6 +73,7 @@ void PeriodicSearch::build(const SearchInput& in, NeighbourList& out) {
     }
     if (has_images) std::sort(list, list + found.size());
   }
+  out.count_pairs();
 
   order_.clear();
   for (const std::uint32_t k : inner_->search_order())

@@ -27,7 +27,7 @@ class MomentumPass final : public Pass {
     const std::size_t n = s.size();
     std::apply([&](auto&... term) { (term.resize(n), ...); }, terms_);
     parallel_for_particles(n, [&](std::size_t i) { std::apply([&](auto&... term) { (term.prepare(s, i), ...); }, terms_); });
-    parallel_for_particles(n, [&](std::size_t i) {
+    parallel_for_pairs(n, list, [&](std::size_t i) {
       if (s.kind[i] != ParticleKind::fluid) {
         s.ax[i] = s.ay[i] = 0.0;
         return;

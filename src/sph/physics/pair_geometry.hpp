@@ -51,7 +51,7 @@ class KernelPairGeometry final : public PairGeometry {
     resize_with_headroom(F_, slots);
     if (columns.W) resize_with_headroom(W_, slots);
     if (columns.kernel_ratio) resize_with_headroom(ratio_, slots);
-    parallel_for_particles(n, [&](std::size_t i) {
+    parallel_for_pairs(n, list, [&](std::size_t i) {
       const double inverse_hi = 1.0 / h_[i];
       for (std::size_t k = list.first[i], end = k + list.count[i]; k < end; ++k) {
         const Pair p = evaluate(i, list.indices[k], columns, inverse_hi);

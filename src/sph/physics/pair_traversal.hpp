@@ -9,9 +9,13 @@
 // the neighbour criterion uses too). Lists are full, so every pass gathers into particle i only: no
 // atomics, and sums are deterministic on any thread count.
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
@@ -77,6 +81,22 @@ template <class PairFunction>
     std::vector<Pair> pairs(count);
     geometry.pairs_of(i, list, columns, pairs.data());
     for (const Pair& p : pairs) pair(p);
+  }
+}
+
+// Runs body(i) for i in [0, n), the particles of the list, each thread over a range of about
+// equal pairs (NeighbourList::share): the loop of a pass whose work is its pairs. Particles are
+// independent, so the results do not depend on the split.
+template <class Body>
+void parallel_for_pairs(std::size_t n, const NeighbourList& list, Body&& body) {
+  if (list.size() != n)
+    throw std::logic_error("a pair pass over " + std::to_string(n) + " particles with the lists of " +
+                           std::to_string(list.size()));
+#pragma omp parallel if (n >= min_particles_for_threads)
+  {
+    const auto [begin, end] = list.share(static_cast<std::size_t>(omp_get_thread_num()),
+                                         static_cast<std::size_t>(omp_get_num_threads()));
+    for (std::size_t i = begin; i < end; ++i) body(i);
   }
 }
 

@@ -59,7 +59,7 @@ class LindShifting final : public ParticleShifting {
     volume_.resize(n);
     correction_.resize(n);
     parallel_for_particles(n, [&](std::size_t i) { volume_[i] = s.m[i] / s.rho[i]; });
-    parallel_for_particles(n, [&](std::size_t i) {
+    parallel_for_pairs(n, list, [&](std::size_t i) {
       const Shift shift = s.kind[i] == ParticleKind::fluid ? displacement(s, list, i, dt) : Shift{};
       s.shift_x[i] = shift.dr.x();
       s.shift_y[i] = shift.dr.y();

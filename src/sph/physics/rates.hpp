@@ -28,7 +28,7 @@ class RatesPass final : public Pass {
     const std::size_t n = s.size();
     std::apply([&](auto&... term) { (term.resize(n), ...); }, terms_);
     parallel_for_particles(n, [&](std::size_t i) { std::apply([&](auto&... term) { (term.prepare(s, i), ...); }, terms_); });
-    parallel_for_particles(n, [&](std::size_t i) {
+    parallel_for_pairs(n, list, [&](std::size_t i) {
       const bool boundary = s.kind[i] != ParticleKind::fluid;
       RateSums sum;
       for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) {

@@ -33,7 +33,7 @@ class SummationDensityPass final : public Pass {
   std::string_view name() const override { return "summation_density"; }
   PairColumns columns() const override { return kColumns; }
   void run(ParticleStore& s, const NeighbourList& list) override {
-    parallel_for_particles(s.size(), [&](std::size_t i) {
+    parallel_for_pairs(s.size(), list, [&](std::size_t i) {
       double rho = s.m[i] * kernel_.W(0.0, s.h[i]);
       for_each_pair(pairs_, list, i, kColumns, [&](const Pair& p) { rho += s.m[p.j] * p.W; });
       s.rho[i] = s.kind[i] == ParticleKind::fluid || rho >= wall_floor_ ? rho : wall_floor_;
@@ -64,7 +64,7 @@ class ShepardFilterPass final : public Pass {
   void run(ParticleStore& s, const NeighbourList& list) override {
     const std::size_t n = s.size();
     filtered_.resize(n);
-    parallel_for_particles(n, [&](std::size_t i) {
+    parallel_for_pairs(n, list, [&](std::size_t i) {
       if (s.kind[i] != ParticleKind::fluid) {
         filtered_[i] = s.rho[i];
         return;

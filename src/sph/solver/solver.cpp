@@ -297,19 +297,16 @@ namespace {
 // stay symmetric, and the slots of a list keep their place (first[i] does not move).
 void drop_boundary_pairs(const ParticleStore& s, NeighbourList& list) {
   const std::size_t n = list.size();
-  std::size_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(+ : pairs) if (n >= min_particles_for_threads)
+#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.kind[i] != ParticleKind::fluid) {
-      std::uint32_t* const neighbours = list.indices.data() + list.first[i];
-      std::uint32_t kept = 0;
-      for (std::uint32_t k = 0; k < list.count[i]; ++k)
-        if (s.kind[neighbours[k]] == ParticleKind::fluid) neighbours[kept++] = neighbours[k];
-      list.count[i] = kept;
-    }
-    pairs += list.count[i];
+    if (s.kind[i] == ParticleKind::fluid) continue;
+    std::uint32_t* const neighbours = list.indices.data() + list.first[i];
+    std::uint32_t kept = 0;
+    for (std::uint32_t k = 0; k < list.count[i]; ++k)
+      if (s.kind[neighbours[k]] == ParticleKind::fluid) neighbours[kept++] = neighbours[k];
+    list.count[i] = kept;
   }
-  list.pairs = pairs;
+  list.count_pairs();
 }
 
 }  // namespace
