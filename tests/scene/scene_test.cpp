@@ -132,6 +132,9 @@ TEST(Scene, LiqDefaultsToTheSameSupportRadius) {
   const Scene scene = parse_scene(minimal, "case.yaml", {"kernel=liq"});
   EXPECT_DOUBLE_EQ(scene.h_over_dp, 1.3);
   EXPECT_DOUBLE_EQ(scene.h_over_dp * kernel_support(scene.solver.kernel), 2.6);
+  EXPECT_DOUBLE_EQ(parse_scene(minimal, "case.yaml", {"h_over_dp=auto"}).h_over_dp, 1.3);
+  EXPECT_DOUBLE_EQ(parse_scene(minimal, "case.yaml", {"h_over_dp=1.5"}).h_over_dp, 1.5);
+  expect_refused(minimal, "'h_over_dp': in expression 'automatic' at column 1: unknown name", {"h_over_dp=automatic"});
 }
 
 // The stability methods: off by default; `on` takes the defaults; a mapping or --set of a key
@@ -433,6 +436,9 @@ TEST(KeyReference, ListsTheParsersKeysAndTheDocsNameThemAll) {
   EXPECT_NE(layers.rules.begin()->find("1 to 20"), std::string::npos);
   EXPECT_EQ(keys.at("kernel").takes, "one of gaussian, cubic, wendland, liq");
   EXPECT_EQ(keys.at("refinement.eta").rules, std::set<std::string>{"must lie in (0, 1)"});
+  // A number that may also name its default: listed as the number it is, with that default.
+  EXPECT_EQ(keys.at("h_over_dp").takes, "number");
+  EXPECT_EQ(keys.at("h_over_dp").fallback, "1.3");
   const std::string table = key_reference(keys);
   EXPECT_NE(table.find("| `walls.N.layers` | whole number | 3 | must be 1 to 20"), std::string::npos) << table;
 

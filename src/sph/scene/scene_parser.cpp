@@ -624,8 +624,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   const double x_s = top.number("liq_x_s", 0.3);
   require(x_s > 0.0 && x_s < 1.0, top, "liq_x_s", "must lie in (0, 1)");
   o.kernel = make_kernel(kernel, x_s);
-  const bool auto_h = top.has("h_over_dp") && top.word("h_over_dp", "") == "auto";
-  scene.h_over_dp = auto_h || !top.has("h_over_dp") ? 1.3 : top.number("h_over_dp");
+  scene.h_over_dp = top.says("h_over_dp", "auto") ? 1.3 : top.number("h_over_dp", 1.3);
   require(scene.h_over_dp >= 0.5 && scene.h_over_dp <= 4.0, top, "h_over_dp",
           "must be 0.5 to 4 (h = 1 - 2 dp is usual; beyond 4 a particle has hundreds of neighbours)");
 

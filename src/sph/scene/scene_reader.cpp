@@ -200,6 +200,12 @@ std::string SceneSection::word(const std::string& key, const std::string& fallba
   return node.Scalar();
 }
 
+bool SceneSection::says(const std::string& key, const std::string& word) const {
+  if (!has(key) || !node_[key].IsScalar() || node_[key].Scalar() != word) return false;
+  read_.insert(key);
+  return true;
+}
+
 std::vector<std::string> SceneSection::words(const std::string& key, const std::vector<std::string>& fallback) const {
   note(key, "word or list of words", fallback.empty() ? "" : fallback.front());
   if (!has(key)) {

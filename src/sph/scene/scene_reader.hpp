@@ -40,6 +40,9 @@ class SceneSection {
   double number(const std::string& key, double fallback) const;
   int integer(const std::string& key, int fallback) const;
   std::string word(const std::string& key, const std::string& fallback) const;
+  // Whether the key holds exactly this word, as a number key may name its default (h_over_dp:
+  // auto); the key then counts as read. Notes nothing in the catalogue: the key's own reader does.
+  bool says(const std::string& key, const std::string& word) const;
   // One word or a list of them; `fallback` when the key is absent.
   std::vector<std::string> words(const std::string& key, const std::vector<std::string>& fallback) const;
   // A word from a closed set; the message lists the choices.
