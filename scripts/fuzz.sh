@@ -15,6 +15,12 @@ for target in scene expression; do
   rm -rf "$scratch" && mkdir -p "$scratch" && cp fuzz/corpus/$target/* "$scratch"/
   (cd build-fuzz && ./fuzz/${target}_fuzzer -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
      -max_len=4096 -print_final_stats=1 "../$scratch" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|INFO: seed corpus)|ERROR|SUMMARY" || true)
-  ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/oom-* 2>/dev/null && { echo "fuzz: $target found a failing input" >&2; exit 1; }
+  # compgen, not ls: ls fails when any one pattern matches nothing, which hid a crash once.
+  if compgen -G "build-fuzz/crash-*" > /dev/null || compgen -G "build-fuzz/timeout-*" > /dev/null ||
+     compgen -G "build-fuzz/oom-*" > /dev/null; then
+    ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/oom-* 2>/dev/null
+    echo "fuzz: $target found a failing input" >&2
+    exit 1
+  fi
 done
 echo "fuzz: no failure in ${seconds} s per target"

@@ -338,6 +338,8 @@ TEST(SceneErrors, DuplicateKeysAreRefused) {
   expect_refused(replace(minimal, "  - tank: [0, 0, 0.4, 0.3]", "  - tank: [0, 0, 0.4, 0.3]\n    layers: 2\n    layers: 3"),
                  "'walls.0.layers' is given twice");
   expect_refused("parameters: {L: 1, L: 2}\n" + minimal, "'parameters.L' is given twice");
+  // A list of parameters, as the fuzzer wrote one: refused, not an uncaught YAML error.
+  expect_refused("parameters:\n  - L: 1\n" + minimal, "'parameters': expected a mapping of names to values");
   EXPECT_EQ(refusal(minimal), "");
 }
 

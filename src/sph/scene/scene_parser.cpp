@@ -158,6 +158,9 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
 void read_parameters(const YAML::Node& root, SceneSource& source) {
   const YAML::Node parameters = root["parameters"];
   if (!parameters.IsDefined() || parameters.IsNull()) return;
+  if (!parameters.IsMap())  // a list of them, say: its entries have no names to iterate
+    SceneSection(root, "", std::make_shared<const SceneSource>(source))
+        .fail("parameters", "expected a mapping of names to values, such as 'L: 0.146'");
   for (const auto& entry : parameters) {
     const std::string name = entry.first.Scalar();
     const SceneSection section(parameters, "parameters", std::make_shared<const SceneSource>(source));
