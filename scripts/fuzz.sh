@@ -18,7 +18,7 @@ for target in scene expression; do
   # compgen, not ls: ls fails when any one pattern matches nothing, which hid a crash once.
   if compgen -G "build-fuzz/crash-*" > /dev/null || compgen -G "build-fuzz/timeout-*" > /dev/null ||
      compgen -G "build-fuzz/oom-*" > /dev/null; then
-    ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/oom-* 2>/dev/null
+    ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/oom-* 2>/dev/null || true
     echo "fuzz: $target found a failing input" >&2
     exit 1
   fi
