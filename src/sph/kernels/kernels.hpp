@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 #include <string_view>
+#include <utility>
 #include <variant>
 
 namespace sph {
@@ -36,11 +37,23 @@ struct Gaussian {
   }
   // dW/dr = -2 q / h * W  =>  (dW/dr)/r = -2 W / h^2
   double grad_factor(double r, double h) const { return grad_factor(r, InverseSmoothingLength{1.0 / h}); }
-  double grad_factor(double r, InverseSmoothingLength inverse) const {
+  double grad_factor(double r, InverseSmoothingLength inverse) const { return grad_factor_from_W(W(r, inverse), inverse); }
+  static double grad_factor_from_W(double W, InverseSmoothingLength inverse) {
     const double ih = inverse.value;
-    return -2.0 * ih * ih * W(r, inverse);
+    return -2.0 * ih * ih * W;
   }
 };
+
+// W and (dW/dr)/r of one pair, for the loops that need both. The Gaussian's share its exponential
+// (without it the kernel values of a pair took two, half the Gaussian's pair_state).
+template <class Kernel>
+std::pair<double, double> W_and_grad_factor(const Kernel& kernel, double r, InverseSmoothingLength inverse) {
+  return {kernel.W(r, inverse), kernel.grad_factor(r, inverse)};
+}
+inline std::pair<double, double> W_and_grad_factor(const Gaussian& kernel, double r, InverseSmoothingLength inverse) {
+  const double W = kernel.W(r, inverse);
+  return {W, Gaussian::grad_factor_from_W(W, inverse)};
+}
 
 // Cubic B-spline (15): alpha_d (2/3 - q^2 + q^3/2) for q < 1, alpha_d (2 - q)^3 / 6 for q < 2,
 // alpha_d = 15 / (7 pi h^2).

@@ -11,6 +11,7 @@
 // (i, j) and (j, i) are exactly antisymmetric, and the two ways give the same bits.
 
 #include <cmath>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -93,9 +94,11 @@ class KernelPairGeometry final : public PairGeometry {
     const double r = std::sqrt(dx * dx + dy * dy), hi = h_[i], hj = h_[j];
     // 1/h_ij, h_ij = (h_i + h_j) / 2: no division where the two are equal (the common case).
     const InverseSmoothingLength inverse_h{hj == hi ? inverse_hi : 2.0 / (hi + hj)};
-    Pair p{i, j, dx, dy, kernel_.grad_factor(r, inverse_h), 0.0, 0.0};
-    if (columns.W || columns.kernel_ratio) {
-      p.W = kernel_.W(r, inverse_h);
+    Pair p{i, j, dx, dy, 0.0, 0.0, 0.0};
+    if (!columns.W && !columns.kernel_ratio) {
+      p.F = kernel_.grad_factor(r, inverse_h);
+    } else {
+      std::tie(p.W, p.F) = W_and_grad_factor(kernel_, r, inverse_h);
       // W(dp_ij, h_ij) is particle i's own where j has its spacing and h (the common case).
       if (columns.kernel_ratio)
         p.kernel_ratio = hj == hi && spacing_[j] == spacing_[i]
