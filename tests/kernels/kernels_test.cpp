@@ -105,6 +105,20 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {
   }
 }
 
+// The pair loops take W and the gradient together where a pass reads both (the Gaussian's from
+// one exponential): they must be the kernel's own values to the bit, so that stored and
+// recomputed pairs give the same run.
+TYPED_TEST(KernelTest, WAndGradFactorTogetherAreTheKernelsOwn) {
+  const InverseSmoothingLength inverse{1.0 / this->h};
+  const double R = TypeParam::support * this->h;
+  for (int k = 0; k <= 1100; ++k) {
+    const double r = R * k / 1000.0;  // past the support too
+    const auto [W, F] = W_and_grad_factor(this->kernel, r, inverse);
+    EXPECT_EQ(W, this->kernel.W(r, inverse)) << "r/h = " << r / this->h;
+    EXPECT_EQ(F, this->kernel.grad_factor(r, inverse)) << "r/h = " << r / this->h;
+  }
+}
+
 TYPED_TEST(KernelTest, ZeroOutsideSupportAndDecreasingInside) {
   const double R = TypeParam::support * this->h;
   // The kernels scale r by 1/h (kernels.hpp), whose rounding can leave q = R (1/h) an ulp below

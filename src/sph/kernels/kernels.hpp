@@ -44,8 +44,9 @@ struct Gaussian {
   }
 };
 
-// W and (dW/dr)/r of one pair, for the loops that need both. The Gaussian's share its exponential
-// (without it the kernel values of a pair took two, half the Gaussian's pair_state).
+// W and (dW/dr)/r of one pair, for the loops that need both. The Gaussian's share one exponential
+// (GCC does not merge two calls of exp, which may set errno; the second one was 44 % of the
+// Gaussian's kernel values, docs/performance.md).
 template <class Kernel>
 std::pair<double, double> W_and_grad_factor(const Kernel& kernel, double r, InverseSmoothingLength inverse) {
   return {kernel.W(r, inverse), kernel.grad_factor(r, inverse)};
