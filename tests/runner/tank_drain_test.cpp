@@ -99,6 +99,60 @@ TEST(TankDrain, StopsAStatedTimeAfterTheBreakthroughWithItsPictures) {
   std::filesystem::remove_all(dir);
 }
 
+// The same tank drained through an open boundary's outlet zone instead of the layer, its velocity
+// prescribed (the pressure extrapolated): the analysis reads the zone, judges it by the fluid's
+// pressure at its face, and the mass that left is the zone's to round-off.
+TEST(TankDrain, AnOutletZoneIsReadByTheAnalysis) {
+  const std::string zone = "open_boundaries=[{name: drain, outlet: [W/2 - hole/2, -4*dp, W/2 + hole/2, 0], flow: -y, "
+                           "velocity: [0, '-V*min(t/0.02, 1)']}]";
+  const RunResult result = run_scene(parse_scene(small_drain, "small_drain.yaml", {"outlets=[]", zone}), {"", false, false, nullptr});
+  ASSERT_TRUE(result.stable) << result.diagnosis;
+  const Json::Value& v = result.summary["validation"];
+  // From 0.05 s, after the ramp: rho0 V b = 3 kg/s per metre, the trapezoidal mean of a constant.
+  EXPECT_NEAR(v["expected_rate"].asDouble(), 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(v["outflow_rate_from"].asDouble(), 0.05);
+  // The buffers move at V whatever the fluid fills, so the zone carries at most rho0 V b; the fluid
+  // follows it in part (measured 0.80 here, 4 spacings across the slot; the share rises with them,
+  // docs/reports/tank_drain.md#the-drain-as-an-open-boundary).
+  EXPECT_GT(v["outflow_rate_over_expected"].asDouble(), 0.7);
+  EXPECT_LT(v["outflow_rate_over_expected"].asDouble(), 1.0);
+  // 5 cm of head over a jet at 0.3 m/s: the pressure at the face stays well above zero (the
+  // hydrostatic 490 Pa less the jet's rho0 V^2 / 2 = 45 Pa), so the drain never starves.
+  EXPECT_FALSE(v.isMember("starved_at"));
+  EXPECT_GT(v["mean_drain_pressure"].asDouble(), 200.0);
+  EXPECT_FALSE(v.isMember("mean_layer_fill"));
+  // What drained went out through the zone.
+  EXPECT_GT(result.summary["drained_mass"].asDouble(), 0.5);
+  EXPECT_DOUBLE_EQ(result.summary["openings"]["drain"]["mass_out"].asDouble(), result.summary["drained_mass"].asDouble());
+}
+
+// A pressure outlet prescribes no rate: the analysis gives the outflow and no share of one.
+TEST(TankDrain, APressureOutletHasNoExpectedRate) {
+  const std::string zone = "open_boundaries=[{name: drain, outlet: [W/2 - hole/2, -4*dp, W/2 + hole/2, 0], flow: -y, pressure: 0}]";
+  const RunResult result = run_scene(parse_scene(small_drain, "small_drain.yaml", {"outlets=[]", zone, "end_time=0.1"}),
+                                     {"", false, false, nullptr});
+  ASSERT_TRUE(result.stable) << result.diagnosis;
+  const Json::Value& v = result.summary["validation"];
+  EXPECT_GT(v["outflow_rate"].asDouble(), 0.0);
+  EXPECT_FALSE(v.isMember("expected_rate"));
+  EXPECT_FALSE(v.isMember("outflow_rate_over_expected"));
+  EXPECT_FALSE(v.isMember("fed_outflow_rate_within_tolerance"));
+}
+
+TEST(TankDrain, TheDrainIsNamedOrFound) {
+  const auto refusal = [](const std::vector<std::string>& sets) {
+    try {
+      parse_scene(small_drain, "small_drain.yaml", sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal({"analysis.drain=sump"}).find("needs `intake: [x0, y0, x1, y1]`"), std::string::npos);
+  EXPECT_NE(refusal({"outlets=[]"}).find("an outlet with a velocity or an open boundary's outlet"), std::string::npos);
+  EXPECT_EQ(refusal({"analysis.drain=drain"}), "");
+}
+
 // docs/examples/tank_bare_drain.yaml, read from its file as `sph run` reads it.
 TEST(TankDrain, BareDrainExampleRuns) {
   std::ifstream file(SPH_SOURCE_DIR "/docs/examples/tank_bare_drain.yaml");

@@ -233,19 +233,22 @@ class ChannelStartupProbe final : public AnalysisProbe {
 };
 
 // The outflow rate against rho0 V times the drain's section, and the moment the gas breaks
-// through to the intake (gas_breakthrough.hpp), with the liquid left then.
+// through to the intake (gas_breakthrough.hpp), with the liquid left then. Whether the fluid
+// follows the drain: an outflow layer's fill, or the fluid's pressure at an outlet zone's face.
 class TankDrainProbe final : public AnalysisProbe {
  public:
   TankDrainProbe(const Scene& scene, const TankDrainAnalysis& a)
       : a_(a), rho0_(scene.solver.eos.rho0), void_gap_(scene.stability.void_gap), clump_distance_(scene.stability.clump_distance) {
-    for (const Outlet& o : scene.outlets)
-      if (o.velocity) layers_.push_back(o.region);
+    if (!a_.face_band)
+      for (const Outlet& o : scene.outlets)
+        if (o.velocity) layers_.push_back(o.region);
   }
   std::vector<std::string> columns() const override {
-    return {"gas_at_intake", "fluid_volume", "layer_fill", "watched_fill", "watched_clumped"};
+    return {"gas_at_intake", "fluid_volume", a_.face_band ? "drain_pressure" : "layer_fill", "watched_fill", "watched_clumped"};
   }
   std::vector<double> measure(const ParticleStore& s, double) const override {
-    double volume = 0.0, layer_mass = 0.0, layer_area = 0.0, watched_volume = 0.0;
+    double volume = 0.0, layer_mass = 0.0, layer_area = 0.0, watched_volume = 0.0, face_pressure = 0.0;
+    std::size_t at_face = 0;
     std::vector<std::size_t> watched;
     const Rectangle& w = a_.watched;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -255,9 +258,15 @@ class TankDrainProbe final : public AnalysisProbe {
         watched_volume += s.m[i] / rho0_;
         watched.push_back(i);
       }
+      if (a_.face_band && s.kind[i] == ParticleKind::fluid && contains(*a_.face_band, {s.x[i], s.y[i]})) {
+        face_pressure += s.p[i];
+        ++at_face;
+      }
     }
     for (const Rectangle& r : layers_) layer_area += r.width() * r.height();
-    return {gas_reaches(s, rho0_, void_gap_, a_.intake) ? 1.0 : 0.0, volume, layer_mass / (rho0_ * layer_area),
+    // No fluid at the face: a gap, at the pressure of the gas (zero).
+    const double follows = a_.face_band ? (at_face ? face_pressure / static_cast<double>(at_face) : 0.0) : layer_mass / (rho0_ * layer_area);
+    return {gas_reaches(s, rho0_, void_gap_, a_.intake) ? 1.0 : 0.0, volume, follows,
             watched_volume / (w.width() * w.height()), clumped_share(s, watched)};
   }
   std::optional<std::string> finished(double t, const std::vector<double>& row) override {
@@ -282,7 +291,8 @@ class TankDrainProbe final : public AnalysisProbe {
   Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
                         io::OutputDirectory*) const override {
     Json::Value v;
-    v["reference"] = "outflow rho0 V b of the outflow layer; gas breakthrough: gas above the surface reaches the intake";
+    v["reference"] = a_.face_band ? "outflow rho0 V b prescribed at the outlet zone; gas breakthrough: gas above the surface reaches the intake"
+                                  : "outflow rho0 V b of the outflow layer; gas breakthrough: gas above the surface reaches the intake";
     std::size_t end = times.size() - 1;  // the rate is measured up to the breakthrough
     for (std::size_t k = 0; k < times.size(); ++k)
       if (values[k][0] > 0.0) {
@@ -293,41 +303,57 @@ class TankDrainProbe final : public AnalysisProbe {
         break;
       }
     v["broke_through"] = v.isMember("breakthrough_time");
-    // After the ramp and the start-up of the flow, up to the breakthrough, and up to the layer's
-    // starving (its fill below min_outflow_layer_fill: the fluid no longer follows it).
-    const double settled = a_.ramp + settling_time;
+    // From rate_from, up to the breakthrough, and up to the drain's starving: a layer's fill below
+    // min_outflow_layer_fill, or no pressure left at a zone's face (the fluid no longer follows
+    // it), the pressure's mean over the last pressure_window (its acoustic noise is larger than
+    // the head near the end).
     std::size_t start = 0;
-    while (start < end && times[start] < settled) ++start;
+    while (start < end && times[start] < a_.rate_from) ++start;
+    const auto fed = [&](std::size_t k) {
+      if (!a_.face_band) return values[k][2] >= min_outflow_layer_fill;
+      double sum = 0.0;
+      for (std::size_t j = k + 1; j-- > 0 && times[j] > times[k] - pressure_window;) sum += values[j][2];
+      return sum > 0.0;
+    };
     std::size_t fed_until = start;
-    while (fed_until < end && values[fed_until + 1][2] >= min_outflow_layer_fill) ++fed_until;
+    while (fed_until < end && fed(fed_until + 1)) ++fed_until;
     if (fed_until < end) {
       v["starved_at"] = times[fed_until + 1];
       v["fluid_volume_when_starved"] = values[fed_until + 1][1];
     }
-    v["expected_rate"] = a_.expected_rate;
     const auto rate = [&](std::size_t from, std::size_t to) { return rho0_ * (values[from][1] - values[to][1]) / (times[to] - times[from]); };
+    // The prescribed rate's mean over [from, to] (trapezoidal over the output times).
+    const auto expected = [&](std::size_t from, std::size_t to) {
+      double sum = 0.0;
+      for (std::size_t k = from; k < to; ++k) sum += 0.5 * (a_.expected_rate(times[k]) + a_.expected_rate(times[k + 1])) * (times[k + 1] - times[k]);
+      return sum / (times[to] - times[from]);
+    };
     if (end > start) {
-      double fill = 0.0;
-      for (std::size_t k = start; k <= end; ++k) fill += values[k][2];
+      double follows = 0.0, least = values[start][2];
+      for (std::size_t k = start; k <= end; ++k) follows += values[k][2], least = std::min(least, values[k][2]);
       v["outflow_rate"] = rate(start, end);
-      v["outflow_rate_over_expected"] = rate(start, end) / a_.expected_rate;
+      if (a_.expected_rate) {
+        v["expected_rate"] = expected(start, end);
+        v["outflow_rate_over_expected"] = rate(start, end) / expected(start, end);
+      }
       v["outflow_rate_from"] = times[start];
       v["outflow_rate_to"] = times[end];
-      v["mean_layer_fill"] = fill / static_cast<double>(end - start + 1);
+      v[a_.face_band ? "mean_drain_pressure" : "mean_layer_fill"] = follows / static_cast<double>(end - start + 1);
+      if (a_.face_band) v["min_drain_pressure"] = least;
     }
-    if (fed_until > start) {
-      const double fed = rate(start, fed_until) / a_.expected_rate;
-      v["fed_outflow_rate_over_expected"] = fed;
+    if (fed_until > start && a_.expected_rate) {
+      const double share = rate(start, fed_until) / expected(start, fed_until);
+      v["fed_outflow_rate_over_expected"] = share;
       v["fed_outflow_rate_to"] = times[fed_until];
       v["outflow_rate_tolerance"] = rate_tolerance;
-      v["fed_outflow_rate_within_tolerance"] = std::abs(fed - 1.0) <= rate_tolerance;
+      v["fed_outflow_rate_within_tolerance"] = std::abs(share - 1.0) <= rate_tolerance;
     }
     // The watched region up to the breakthrough: its emptiest and its most clumped.
     double emptiest = 1.0, most_clumped = 0.0;
     for (std::size_t k = 0; k <= end; ++k) emptiest = std::min(emptiest, values[k][3]), most_clumped = std::max(most_clumped, values[k][4]);
     v["watched_min_fill"] = emptiest;
     v["watched_max_clumped"] = most_clumped;
-    v["units"] = "rates in kg/s and volumes in m^2, per metre of depth";
+    v["units"] = "rates in kg/s, volumes in m^2, per metre of depth; pressures in Pa";
     return v;
   }
 
@@ -357,8 +383,8 @@ class TankDrainProbe final : public AnalysisProbe {
     return static_cast<double>(clumped) / static_cast<double>(watched.size());
   }
 
-  static constexpr double settling_time = 0.05;   // [s] after the ramp
   static constexpr double rate_tolerance = 0.05;  // of rho0 V b
+  static constexpr double pressure_window = 0.1;  // [s]
   TankDrainAnalysis a_;
   double rho0_, void_gap_, clump_distance_;
   std::vector<Rectangle> layers_;

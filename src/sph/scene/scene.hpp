@@ -4,6 +4,7 @@
 // text to Scene, and build_scene() the one path from Scene to particles.
 
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -124,8 +125,14 @@ struct TankDrainAnalysis {  // a tank drained through an outlet: the outflow rat
   Rectangle watched;        // where the lattice is judged on its own (under the plate)
   std::optional<double> after_breakthrough;  // run on this long after it, then stop; none: to end_time
   std::vector<double> pictures_after_breakthrough;  // pictures this long after it [s]
-  double expected_rate;     // rho0 V times the outlet's section [kg/s per unit depth]
-  double ramp;              // of the outlet's velocity [s]
+  // The drain: an outflow layer, whose fill says whether the fluid follows it, or an open
+  // boundary's outlet, where the fluid's pressure at the inner face says it (a gap at zero
+  // pressure: the fluid cannot follow a prescribed rate).
+  std::optional<Rectangle> face_band;  // an outlet zone: the fluid within 2 dp of its inner face
+  // rho0 times the prescribed outflow velocity times the section [kg/s per unit depth], at time t;
+  // empty for a pressure outlet, which prescribes no rate.
+  std::function<double(double t)> expected_rate;
+  double rate_from;         // the rate is measured from this time [s] (after the ramp and the start-up)
 };
 using Analysis = std::variant<std::monostate, DamBreakAnalysis, TaylorGreenAnalysis, HydrostaticAnalysis,
                               PoiseuilleAnalysis, CouetteAnalysis, TankDrainAnalysis>;

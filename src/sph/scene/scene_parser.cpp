@@ -284,6 +284,68 @@ Wall read_wall(const SceneSection& w, double dp) {
   return wall;
 }
 
+// The tank-drain analysis: its drain is `drain: NAME`, an outflow layer with a velocity or an
+// open boundary's outlet; by default the first such layer, else the first outlet zone.
+TankDrainAnalysis read_tank_drain(const SceneSection& a, const Scene& scene, bool detailed) {
+  const char* needs = "the tank-drain analysis needs `intake: [x0, y0, x1, y1]` (the region gas reaching it has broken "
+                      "through) and a drain: an outlet with a velocity or an open boundary's outlet";
+  if (!detailed) a.fail("analysis", needs);
+  const std::string name = a.has("drain") ? a.word("drain", "") : "";
+  const auto named = [&](const std::string& n) { return name.empty() || n == name; };
+  const auto layer = std::find_if(scene.outlets.begin(), scene.outlets.end(),
+                                  [&](const Outlet& o) { return o.velocity && named(o.name); });
+  const auto zone = std::find_if(scene.openings.begin(), scene.openings.end(),
+                                 [&](const Opening& o) { return o.kind == OpeningKind::outlet && named(o.name); });
+  if (layer == scene.outlets.end() && zone == scene.openings.end()) a.fail(name.empty() ? "type" : "drain", needs);
+  const Rectangle intake = read_rectangle(a, "intake");
+  TankDrainAnalysis tank{intake, a.has("watch") ? read_rectangle(a, "watch") : intake, std::nullopt, {}, std::nullopt, {}, 0.0};
+  const double rho0 = scene.solver.eos.rho0;
+  constexpr double settling = 0.05;  // [s] of start-up after the ramp before the rate is measured
+  if (layer != scene.outlets.end()) {
+    const auto [vx, vy] = *layer->velocity;
+    // The section across the velocity: the region's width for a vertical drain, its height for a horizontal one.
+    const double section = std::abs(vy) >= std::abs(vx) ? layer->region.width() : layer->region.height();
+    tank.expected_rate = [rate = rho0 * std::hypot(vx, vy) * section](double) { return rate; };
+    tank.rate_from = layer->ramp + settling;
+  } else {
+    const Rectangle& r = zone->region;
+    const int axis = zone->flow.axis;
+    const double dp = scene.dp;
+    const double inner = axis == 0 ? (zone->flow.sign > 0 ? r.x0 : r.x1) : (zone->flow.sign > 0 ? r.y0 : r.y1);
+    const double band = -2.0 * dp * zone->flow.sign;  // into the fluid
+    tank.face_band = axis == 0 ? Rectangle{std::min(inner, inner + band), r.y0, std::max(inner, inner + band), r.y1}
+                               : Rectangle{r.x0, std::min(inner, inner + band), r.x1, std::max(inner, inner + band)};
+    if (zone->velocity) {
+      // The prescribed velocity's component along the flow, averaged over the inner face.
+      tank.expected_rate = [rho0, velocity = *zone->velocity, r, axis, inner, sign = zone->flow.sign](double t) {
+        constexpr int points = 32;
+        double sum = 0.0;
+        for (int k = 0; k < points; ++k) {
+          const double s = (k + 0.5) / points;
+          const double x = axis == 0 ? inner : r.x0 + s * r.width(), y = axis == 0 ? r.y0 + s * r.height() : inner;
+          sum += sign * (axis == 0 ? velocity.first({x, y, t}) : velocity.second({x, y, t}));
+        }
+        return rho0 * sum / points * (axis == 0 ? r.height() : r.width());
+      };
+    }
+    tank.rate_from = settling;
+  }
+  if (a.has("rate_from")) {
+    tank.rate_from = a.number("rate_from");
+    require(tank.rate_from >= 0.0, a, "rate_from", "must be >= 0 [s]");
+  }
+  if (a.has("pictures_after_breakthrough")) {
+    tank.pictures_after_breakthrough = a.number_list("pictures_after_breakthrough");
+    for (double t : tank.pictures_after_breakthrough)
+      require(t >= 0.0 && t < max_picture_time, a, "pictures_after_breakthrough", "times after the breakthrough must lie in [0, 1e9) s");
+  }
+  if (a.has("after_breakthrough")) {
+    tank.after_breakthrough = a.number("after_breakthrough");
+    require(*tank.after_breakthrough >= 0.0, a, "after_breakthrough", "must be >= 0 [s]");
+  }
+  return tank;
+}
+
 // analysis: a name, or a mapping {type: name, ...parameters}.
 Analysis read_analysis(const SceneSection& top, const Scene& scene) {
   const bool detailed = top.has_mapping("analysis");
@@ -324,26 +386,7 @@ Analysis read_analysis(const SceneSection& top, const Scene& scene) {
     if (!d.periodic_x || !detailed) a.fail(key, "the Couette analysis needs a domain periodic in x and `U:`, the moving wall's speed");
     analysis = CouetteAnalysis{parameter("y0", column.y0), parameter("y1", column.y1), positive_parameter("U", 1.0)};
   } else if (type == "tank_drain") {
-    const auto layer = std::find_if(scene.outlets.begin(), scene.outlets.end(), [](const Outlet& o) { return o.velocity.has_value(); });
-    if (!detailed || layer == scene.outlets.end())
-      a.fail(key, "the tank-drain analysis needs an outlet with a velocity and `intake: [x0, y0, x1, y1]`, the region gas "
-                  "reaching it has broken through");
-    const auto [vx, vy] = *layer->velocity;
-    // The section across the velocity: the region's width for a vertical drain, its height for a horizontal one.
-    const double section = std::abs(vy) >= std::abs(vx) ? layer->region.width() : layer->region.height();
-    const Rectangle intake = read_rectangle(a, "intake");
-    TankDrainAnalysis tank{intake, a.has("watch") ? read_rectangle(a, "watch") : intake, std::nullopt, {},
-                           scene.solver.eos.rho0 * std::hypot(vx, vy) * section, layer->ramp};
-    if (a.has("pictures_after_breakthrough")) {
-      tank.pictures_after_breakthrough = a.number_list("pictures_after_breakthrough");
-      for (double t : tank.pictures_after_breakthrough)
-        require(t >= 0.0 && t < max_picture_time, a, "pictures_after_breakthrough", "times after the breakthrough must lie in [0, 1e9) s");
-    }
-    if (a.has("after_breakthrough")) {
-      tank.after_breakthrough = a.number("after_breakthrough");
-      require(*tank.after_breakthrough >= 0.0, a, "after_breakthrough", "must be >= 0 [s]");
-    }
-    analysis = tank;
+    analysis = read_tank_drain(a, scene, detailed);
   }
   if (detailed) a.finish();
   return analysis;

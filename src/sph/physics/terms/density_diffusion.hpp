@@ -1,6 +1,5 @@
 #pragma once
-// Density diffusion (delta-SPH), added to the continuity rate of fluid particles from their fluid
-// neighbours:
+// Density diffusion (delta-SPH), added to the continuity rate of fluid particles:
 //   Molteni & Colagrossi (2009):
 //     drho_i/dt += 2 delta h_ij c0 sum_j (rho_i - rho_j) V_j (x_ij . grad_i W_ij) / (r_ij^2 + eta^2)
 //   Fourtakas et al. (2019) subtract the hydrostatic part of the density difference, so that a
@@ -12,8 +11,11 @@
 // order, and odd in x_ij, so that the term is exactly antisymmetric and conserves
 // sum_i V_i rho_i; the two differ by a fraction (1 - 1/gamma) a / 2 of the correction.
 // eta^2 = 0.01 h_ij^2 keeps close pairs finite.
-// Fluid-fluid pairs only: the dynamic boundary particles' densities carry the wall's pressure,
-// they are not samples of the fluid's (DualSPHysics's DDT 3 does the same).
+// From fluid neighbours and an open boundary's buffer particles, whose densities are the fluid's
+// (prescribed or extrapolated), so that the fluid at an opening has its full stencil: a one-sided
+// sum would pull its density towards the interior's and hold back a flow the opening draws. Not
+// from walls: the dynamic boundary particles' densities carry the wall's pressure, they are not
+// samples of the fluid's (DualSPHysics's DDT 3 does the same).
 
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/terms/term.hpp"
@@ -34,7 +36,7 @@ struct DensityDiffusion {
   void resize(std::size_t n) { volume.resize(n); }
   void prepare(const ParticleStore& s, std::size_t i) { volume[i] = s.m[i] / s.rho[i]; }
   void add(const ParticleStore& s, const Pair& p, bool boundary_i, RateSums& sum) const {
-    if (boundary_i || s.kind[p.j] != ParticleKind::fluid) return;
+    if (boundary_i || (s.kind[p.j] != ParticleKind::fluid && s.kind[p.j] != ParticleKind::buffer)) return;
     double difference = s.rho[p.i] - s.rho[p.j];
     if constexpr (kHydrostatic) difference -= hydrostatic_x * p.dx + hydrostatic_y * p.dy;
     const double h = 0.5 * (s.h[p.i] + s.h[p.j]), r2 = p.r2();

@@ -1,6 +1,6 @@
 #pragma once
-// The Lennard-Jones-type repulsion (22) of Monaghan (1994), between fluid particles and boundary
-// particles (and, with kFluidPairs, between fluid particles too):
+// The Lennard-Jones-type repulsion (22) of Monaghan (1994), between fluid particles and wall or
+// outflow-layer particles (and, with kFluidPairs, between fluid particles too):
 //   dv_i/dt += beta v_max^2 [(r0/r_ij)^n1 - (r0/r_ij)^n2] x_ij / r_ij^2    for r_ij < r0,
 // zero beyond. The paper prints the condition as r0/r_ij <= 1, which would switch the force on
 // only beyond r0, where it is attractive; Monaghan's force acts inside r0, where it repels. r0 is
@@ -28,15 +28,17 @@ struct LennardJonesRepulsion {
   void resize(std::size_t count) { r0.resize(count); }
   void prepare(const ParticleStore& s, std::size_t i) { r0[i] = r0_over_dp * particle_spacing(s.m[i], rho0); }
   void add(const ParticleStore& s, const Pair& p, Vec2& a) const {
+    // An open boundary's buffer particles stand for fluid, not for a wall.
+    const bool fluid_j = s.kind[p.j] == ParticleKind::fluid || s.kind[p.j] == ParticleKind::buffer;
     if constexpr (!kFluidPairs) {
-      if (s.kind[p.j] == ParticleKind::fluid) return;
+      if (fluid_j) return;
     }
     const double r2 = p.r2(), cut = 0.5 * (r0[p.i] + r0[p.j]);
     if (r2 >= cut * cut) return;
     const double q = cut / std::sqrt(r2);
     double c = strength * (integer_power(q, n1) - integer_power(q, n2)) / r2;
     if constexpr (kFluidPairs) {
-      if (s.kind[p.j] == ParticleKind::fluid) c *= 2.0 * s.m[p.j] / (s.m[p.i] + s.m[p.j]);
+      if (fluid_j) c *= 2.0 * s.m[p.j] / (s.m[p.i] + s.m[p.j]);
     }
     a.x += c * p.dx;
     a.y += c * p.dy;
