@@ -90,15 +90,15 @@ TEST(OpenBoundaries, InletRefillsItsZoneAndCountsWhatEnters) {
 }
 
 // The channel: an inlet at U (ramped), an outlet at zero pressure, 20 particles across, to
-// t = 2 s (the fluid has passed 40 % of the channel). What enters is the inflow's integral
+// t = 3 s (the fluid has passed 60 % of the channel). What enters is the inflow's integral
 // rho0 H U (t - 0.2 (1 - exp(-t / 0.2))) to within one column of particles (the face is crossed a
-// column at a time); the mass in, out and in the channel balance to round-off. From t = 1 s on,
-// the flow through the middle is rho0 U H within 5 % (a weakly compressible fluid whose density
+// column at a time); the mass in, out and in the channel balance to round-off. From t = 1.5 s on
+// (the start-up's sound waves have passed), the flow through the middle is rho0 U H within 5 % (a weakly compressible fluid whose density
 // varies by 0.24 %, read by a kernel-wide probe), the pressure falls along the developed flow at
 // Poiseuille's 12 mu U / H^2 within 20 % (the pressure probes' noise, a few 0.01 Pa in 0.18), and
-// the centre-line velocity near the outlet is Poiseuille's 1.5 U within 3 % (20 particles across).
+// the centre-line velocity near the outlet is Poiseuille's 1.5 U within 2 % (20 particles across).
 TEST(OpenBoundaries, ChannelRunsOnWhatItsInletFeedsIt) {
-  const double T = 2.0;
+  const double T = 3.0;
   const auto dir = std::filesystem::temp_directory_path() / "sph2d_open_channel";
   std::filesystem::remove_all(dir);
   const Scene scene = parse_scene(std::string(find_builtin_scene("channel")->yaml), "channel",
@@ -121,16 +121,16 @@ TEST(OpenBoundaries, ChannelRunsOnWhatItsInletFeedsIt) {
     std::vector<double> v;
     std::istringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    if (v[0] < 1.0 - 1e-9) continue;
+    if (v[0] < 1.5 - 1e-9) continue;
     EXPECT_NEAR(v[2], rho0 * U * H, 0.05 * rho0 * U * H) << "at t = " << v[0];
     drop += v[5] - v[6];
     centre += v[7];
     ++rows;
   }
-  ASSERT_EQ(rows, 11);
+  ASSERT_EQ(rows, 16);
   const double poiseuille = 12.0 * mu * U / (H * H) * 0.3 * length;
   EXPECT_NEAR(drop / rows, poiseuille, 0.2 * poiseuille);
-  EXPECT_NEAR(centre / rows, 1.5 * U, 0.03 * 1.5 * U);
+  EXPECT_NEAR(centre / rows, 1.5 * U, 0.02 * 1.5 * U);
   std::filesystem::remove_all(dir);
 }
 

@@ -148,7 +148,8 @@ TEST(TankDrain, TheDrainIsNamedOrFound) {
     }
     return std::string();
   };
-  EXPECT_NE(refusal({"analysis.drain=sump"}).find("needs `intake: [x0, y0, x1, y1]`"), std::string::npos);
+  EXPECT_NE(refusal({"analysis.drain=sump"}).find("no outlet with a velocity and no open boundary's outlet is named 'sump'"),
+            std::string::npos);
   EXPECT_NE(refusal({"outlets=[]"}).find("an outlet with a velocity or an open boundary's outlet"), std::string::npos);
   EXPECT_EQ(refusal({"analysis.drain=drain"}), "");
 }

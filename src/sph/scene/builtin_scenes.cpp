@@ -301,6 +301,7 @@ c0: 50*U                 # the viscous pressure drop, 12 mu U length / H^2 = 0.6
 viscosity: rho*nu
 viscous_form: morris
 wall_model: adami
+shifting: on             # without it the fluid clumps at the outlet, where the pressure is near zero (validation.md)
 gravity: [0, 0]
 end_time: 10.0           # two passages of the fluid through the channel
 output_interval: 0.1

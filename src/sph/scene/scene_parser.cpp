@@ -296,7 +296,10 @@ TankDrainAnalysis read_tank_drain(const SceneSection& a, const Scene& scene, boo
                                   [&](const Outlet& o) { return o.velocity && named(o.name); });
   const auto zone = std::find_if(scene.openings.begin(), scene.openings.end(),
                                  [&](const Opening& o) { return o.kind == OpeningKind::outlet && named(o.name); });
-  if (layer == scene.outlets.end() && zone == scene.openings.end()) a.fail(name.empty() ? "type" : "drain", needs);
+  if (layer == scene.outlets.end() && zone == scene.openings.end()) {
+    if (name.empty()) a.fail("type", needs);
+    a.fail("drain", "no outlet with a velocity and no open boundary's outlet is named '" + name + "'");
+  }
   const Rectangle intake = read_rectangle(a, "intake");
   TankDrainAnalysis tank{intake, a.has("watch") ? read_rectangle(a, "watch") : intake, std::nullopt, {}, std::nullopt, {}, 0.0};
   const double rho0 = scene.solver.eos.rho0;
