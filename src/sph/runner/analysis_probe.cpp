@@ -328,14 +328,12 @@ class TankDrainProbe final : public AnalysisProbe {
       for (std::size_t k = from; k < to; ++k) sum += 0.5 * (a_.expected_rate(times[k]) + a_.expected_rate(times[k + 1])) * (times[k + 1] - times[k]);
       return sum / (times[to] - times[from]);
     };
+    if (a_.expected_rate) v["expected_rate"] = end > start ? expected(start, end) : a_.expected_rate(times[end]);
     if (end > start) {
       double follows = 0.0, least = values[start][2];
       for (std::size_t k = start; k <= end; ++k) follows += values[k][2], least = std::min(least, values[k][2]);
       v["outflow_rate"] = rate(start, end);
-      if (a_.expected_rate) {
-        v["expected_rate"] = expected(start, end);
-        v["outflow_rate_over_expected"] = rate(start, end) / expected(start, end);
-      }
+      if (a_.expected_rate) v["outflow_rate_over_expected"] = rate(start, end) / expected(start, end);
       v["outflow_rate_from"] = times[start];
       v["outflow_rate_to"] = times[end];
       v[a_.face_band ? "mean_drain_pressure" : "mean_layer_fill"] = follows / static_cast<double>(end - start + 1);
@@ -353,7 +351,8 @@ class TankDrainProbe final : public AnalysisProbe {
     for (std::size_t k = 0; k <= end; ++k) emptiest = std::min(emptiest, values[k][3]), most_clumped = std::max(most_clumped, values[k][4]);
     v["watched_min_fill"] = emptiest;
     v["watched_max_clumped"] = most_clumped;
-    v["units"] = "rates in kg/s, volumes in m^2, per metre of depth; pressures in Pa";
+    v["units"] = a_.face_band ? "rates in kg/s and volumes in m^2, per metre of depth; pressures in Pa"
+                              : "rates in kg/s and volumes in m^2, per metre of depth";
     return v;
   }
 
