@@ -134,5 +134,40 @@ TEST(OpenBoundaries, ChannelRunsOnWhatItsInletFeedsIt) {
   std::filesystem::remove_all(dir);
 }
 
+// The channel's openings with every stability method, the other integrator, the other wall model,
+// summation density and splitting (a zone beside the outlet with merging, and near the outlet's
+// zone, where daughters cross into it): each runs stable, what
+// entered is the inflow's integral to within a column, and the mass balances to round-off.
+class ChannelWith : public ::testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(ChannelWith, OpeningsKeepTheirBalance) {
+  const double T = 0.5;
+  std::vector<std::string> sets = {"resolution=10", "end_time=0.5", "output_interval=0.05", "vtk=off", "pictures=[]"};
+  for (const std::string& s : GetParam()) sets.push_back(s);
+  const Scene scene = parse_scene(std::string(find_builtin_scene("channel")->yaml), "channel", sets);
+  const RunResult r = run_scene(scene, {"", false, false, nullptr});
+  ASSERT_TRUE(r.diagnosis.empty()) << r.diagnosis;
+  EXPECT_NEAR(r.summary["sim_time"].asDouble(), T, 1e-12);
+  const double H = 0.01, U = 0.01, column = rho0 * H * (H / 10);
+  EXPECT_NEAR(r.summary["openings"]["inlet"]["mass_in"].asDouble(), rho0 * H * U * (T - 0.2 * (1.0 - std::exp(-T / 0.2))), column);
+  EXPECT_NEAR(r.summary["stability"]["mass_balance_error"].asDouble(), 0.0, 1e-12);
+  EXPECT_GT(r.summary["openings"]["outlet"]["mass_out"].asDouble(), 0.0);
+  if (r.summary.isMember("refinement")) {
+    EXPECT_GT(r.summary["refinement"]["split_particles"].asUInt64(), 0u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Openings, ChannelWith,
+    ::testing::Values(std::vector<std::string>{"shifting=off"}, std::vector<std::string>{"artificial_pressure=on"},
+                      std::vector<std::string>{"repulsion.beta=0.01"}, std::vector<std::string>{"smoothing_length=akde"},
+                      std::vector<std::string>{"smoothing_length=density"}, std::vector<std::string>{"smoothing_length=mass"},
+                      std::vector<std::string>{"smoothing_length=rate"}, std::vector<std::string>{"density_diffusion=on"},
+                      std::vector<std::string>{"shepard_filter=on"}, std::vector<std::string>{"integrator=leapfrog"},
+                      std::vector<std::string>{"wall_model=dynamic", "viscous_form=stress"},
+                      std::vector<std::string>{"density=summation"},
+                      std::vector<std::string>{"refinement.zones=[{rectangle: [0.03, 0, 0.045, 0.01]}]", "refinement.merge=on"},
+                      std::vector<std::string>{"refinement.near=[{opening: outlet, distance: 0.002}]"}));
+
 }  // namespace
 }  // namespace sph

@@ -521,6 +521,19 @@ TEST(Scene, RefinementNearANamedOutletOrWall) {
   EXPECT_EQ(scene.solver.refinement->near[1].distance, 0.02);
   expect_refused(tank, "'refinement.near.0.outlet': no outlet is named 'sink'", {"refinement.near=[{outlet: sink, distance: 0.01}]"});
   expect_refused(tank, "'refinement.near.0.distance': must be > 0", {"refinement.near=[{outlet: drain, distance: 0}]"});
+  expect_refused(tank, "is one outlet: NAME, wall: NAME or opening: NAME", {"refinement.near=[{outlet: drain, wall: plate, distance: 0.01}]"});
+}
+
+// ... or an open boundary's zone.
+TEST(Scene, RefinementNearAnOpening) {
+  const std::string channel(find_builtin_scene("channel")->yaml);
+  const Scene scene = parse_scene(channel, "channel", {"refinement.near=[{opening: outlet, distance: 0.002}]"});
+  ASSERT_TRUE(scene.solver.refinement);
+  const auto* zone = std::get_if<Rectangle>(&scene.solver.refinement->near[0].region);
+  ASSERT_NE(zone, nullptr);
+  EXPECT_DOUBLE_EQ(zone->x0, 0.05);  // the outlet's zone: [length, 0, length + zone depth, H]
+  EXPECT_DOUBLE_EQ(zone->x1, 0.05 + 4 * 0.0005);
+  expect_refused(channel, "'refinement.near.0.opening': no opening is named 'drain'", {"refinement.near=[{opening: drain, distance: 0.01}]"});
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ class Archive;
 
 // A region to refine near: fluid within `distance` [m] of it (inside it too) is split.
 struct NearRegion {
-  std::string name;  // the outlet or wall it is, for messages
+  std::string name;  // the outlet, wall or opening it is, for messages
   Shape region;
   double distance = 0.0;
 };

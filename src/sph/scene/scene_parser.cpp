@@ -502,12 +502,12 @@ std::optional<RefinementOptions> read_refinement(const SceneSection& top, Smooth
   }
   r.near_surface = at_least(*rf, "near_surface", 0.0, 0.0);
   r.near_walls = at_least(*rf, "near_walls", 0.0, 0.0);
-  // near: [{outlet: NAME, distance: D}, {wall: NAME, distance: D}]; the regions are found once the
-  // walls and outlets are read (resolve_near_regions).
+  // near: [{outlet: NAME, distance: D}, {wall: NAME, ...}, {opening: NAME, ...}]; the regions are
+  // found once the walls, outlets and open boundaries are read (resolve_near_regions).
   for (const SceneSection& n : rf->sections("near")) {
-    const bool outlet = n.has("outlet");
-    if (outlet == n.has("wall")) n.fail("outlet", "a region to refine near is one outlet: NAME or wall: NAME");
-    const std::string key = outlet ? "outlet" : "wall";
+    const int given = n.has("outlet") + n.has("wall") + n.has("opening");
+    if (given != 1) n.fail("outlet", "a region to refine near is one outlet: NAME, wall: NAME or opening: NAME");
+    const std::string key = n.has("outlet") ? "outlet" : n.has("wall") ? "wall" : "opening";
     NearRegion region{key + ":" + n.word(key, ""), Rectangle{}, n.number("distance")};
     require(region.distance > 0.0, n, "distance", "must be > 0 [m]");
     n.finish();
@@ -907,7 +907,8 @@ void read_domain(const SceneSection& top, Scene& scene) {
   domain.finish();
 }
 
-// The regions refinement.near names: an outlet's rectangle, a plate's, a segment wall's band.
+// The regions refinement.near names: an outlet's rectangle, an open boundary's zone, a plate's, a
+// segment wall's band.
 void resolve_near_regions(const SceneSection& top, Scene& scene) {
   if (!scene.solver.refinement) return;
   std::vector<NearRegion>& near = scene.solver.refinement->near;
@@ -917,6 +918,9 @@ void resolve_near_regions(const SceneSection& top, Scene& scene) {
     bool found = false;
     if (kind == "outlet") {
       for (const Outlet& o : scene.outlets)
+        if (o.name == name) near[k].region = o.region, found = true;
+    } else if (kind == "opening") {
+      for (const Opening& o : scene.openings)
         if (o.name == name) near[k].region = o.region, found = true;
     } else {
       for (const Wall& w : scene.walls) {
