@@ -536,5 +536,10 @@ TEST(Scene, RefinementNearAnOpening) {
   expect_refused(channel, "'refinement.near.0.opening': no opening is named 'drain'", {"refinement.near=[{opening: drain, distance: 0.01}]"});
 }
 
+TEST(SceneErrors, OpeningsNeedASquareLatticeFluid) {
+  expect_refused(std::string(find_builtin_scene("channel")->yaml), "open boundaries fill their zones on the square lattice",
+                 {"fluid.0.lattice=hexagonal"});
+}
+
 }  // namespace
 }  // namespace sph

@@ -668,9 +668,15 @@ void check_openings(const SceneSection& top, const Scene& scene) {
     const std::vector<Point> points = fill_rectangle(r, dp);
     for (const Wall& w : scene.walls)
       if (in_wall(w, points, dp)) section.fail(key, "the zone of " + o.name + " lies (partly) inside the wall " + w.name);
-    for (const FluidRegion& f : scene.fluids)
+    for (const FluidRegion& f : scene.fluids) {
+      // The zones are filled on the square lattice (mass rho0 dp^2), and an inlet feeds the fluid
+      // with their particles: a hexagonal region's would differ in mass and spacing.
+      if (f.lattice == Lattice::hexagonal)
+        section.fail(key, "open boundaries fill their zones on the square lattice, and the fluid region " + f.name +
+                              " is hexagonal: its particles would differ in mass and spacing from the zones'; use lattice: square");
       for (const Point& p : fill_region(f, dp))
         if (contains(r, p)) section.fail(key, "the zone of " + o.name + " overlaps the fluid region " + f.name + ": the zone fills itself");
+    }
     for (std::size_t j = 0; j < k; ++j)
       if (gap_between(r, scene.openings[j].region) < dp)
         section.fail(key, "the zone of " + o.name + " touches that of " + scene.openings[j].name + " (less than dp between them)");
