@@ -27,8 +27,15 @@ print(f"fluid particles: {d[0]['fluid_particles']:.0f} at t = 0; from t = {flow_
       f"drift over the run {(statistics.mean(count[-20:]) - statistics.mean(count[:20])) / mean * 100:+.2f} %")
 print(f"largest |mass balance error| {max(abs(r['mass_balance_error']) for r in d):.3g} kg/m; in {d[-1]['inflow_mass']:.4f}, "
       f"out {d[-1]['drained_mass']:.4f} kg/m")
-for name, ref in (("flow_in", 1000 * U * 0.01), ("flow_middle", 1000 * U * 0.01), ("flow_out", 1000 * U * 0.01), ("u_centre", 1.5 * U)):
+# Poiseuille's pressure falls by 12 mu U / H^2 per metre to zero at the outlet's face (x = 0.05 m).
+gradient = 12 * 0.01 * U / 0.01 ** 2
+medians = {}
+for name, ref in (("flow_in", 1000 * U * 0.01), ("flow_middle", 1000 * U * 0.01), ("flow_out", 1000 * U * 0.01), ("u_centre", 1.5 * U),
+                  ("p_middle", gradient * 0.025), ("p_downstream", gradient * 0.01)):
     v = [r[name] for r in p if r["t"] >= flow_through]
-    print(f"{name}: median {statistics.median(v):.5g} ({(statistics.median(v) / ref - 1) * 100:+.2f} % of {ref:g}), "
+    medians[name] = statistics.median(v)
+    print(f"{name}: median {medians[name]:.5g} ({(medians[name] / ref - 1) * 100:+.2f} % of {ref:g}), "
           f"{min(v):.5g} - {max(v):.5g}")
+drop = medians["p_middle"] - medians["p_downstream"]
+print(f"pressure drop from 0.5 to 0.8 length: {drop:.4f} Pa ({(drop / (gradient * 0.015) - 1) * 100:+.1f} % of {gradient * 0.015:.3f})")
 PY
