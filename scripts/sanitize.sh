@@ -12,6 +12,7 @@ targets=(scene_test io_test particles_test neighbours_test geometry_test kernels
 scripts/install-deps.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SANITIZE=ON -DSPH_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
-# Only the built suites are registered; `cli` needs the app, which is not built here.
+# Only the built suites are registered; `cli` needs the app, which is not built here. The channel's
+# 3 s run is left out for the same reason as the solver suites (the openings' coarse runs cover it).
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit -E '^cli$'
+  ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit -E '^(cli|OpenBoundaries.ChannelRunsOnWhatItsInletFeedsIt)$'
