@@ -51,6 +51,6 @@ case "${1:-}" in
     run "$out" docs/examples/tank_bare_drain.yaml --set resolution="$res" --set end_time=1.5 --set 'analysis=none' "${where[@]}"
     python3 scripts/open_drain_table.py torricelli "$out" ;;
   *)
-    sed -n '2,14p' "$0"
+    sed -n '2,13p' "$0"
     exit 2 ;;
 esac
