@@ -333,7 +333,7 @@ class TankDrainProbe final : public AnalysisProbe {
       double follows = 0.0, least = values[start][2];
       for (std::size_t k = start; k <= end; ++k) follows += values[k][2], least = std::min(least, values[k][2]);
       v["outflow_rate"] = rate(start, end);
-      if (a_.expected_rate) v["outflow_rate_over_expected"] = rate(start, end) / expected(start, end);
+      if (a_.expected_rate) v["outflow_rate_over_expected"] = rate(start, end) / v["expected_rate"].asDouble();
       v["outflow_rate_from"] = times[start];
       v["outflow_rate_to"] = times[end];
       v[a_.face_band ? "mean_drain_pressure" : "mean_layer_fill"] = follows / static_cast<double>(end - start + 1);
