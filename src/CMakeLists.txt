@@ -13,6 +13,8 @@ add_library(sph2d
   sph/time/leapfrog.cpp
   sph/time/verlet.cpp
   sph/time/time_step.cpp
+  sph/time/time_bins.cpp
+  sph/time/binned_leapfrog.cpp
   sph/physics/smoothing_length.cpp
   sph/refinement/refinement.cpp
   sph/refinement/split_error.cpp

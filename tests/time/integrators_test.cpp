@@ -1,12 +1,17 @@
 // The schemes on systems with a known solution, their stages driven by stand-ins for the solver's
 // services (`rates` for the density groups, `forces` for the forces): a harmonic oscillator
 // a = -omega^2 x (x(0) = 1, v(0) = 0, x(t) = cos(omega t)), and a sound wave's pair of density and
-// velocity, drho/dt = -omega v, dv/dt = omega (rho - rho0). And the lists of stages themselves.
+// velocity, drho/dt = -omega v, dv/dt = omega (rho - rho0). And the lists of stages themselves,
+// and leapfrog in time bins on oscillators of different frequencies, coupled and not.
 #include "sph/time/scheme.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <string>
@@ -21,14 +26,19 @@ constexpr double omega = 2.0;
 class Services final : public StepServices {
  public:
   Services(std::function<void()> rates, std::function<void()> forces) : rates_(std::move(rates)), forces_(std::move(forces)) {}
-  void search(bool) override {}
+  void search(bool) override { listed.clear(); }
+  void search_listed(std::span<const std::uint8_t> l) override { listed.assign(l.begin(), l.end()); }
   void evaluate(PassGroup group) override {
     if (group == PassGroup::density || group == PassGroup::density_rate) rates_();
     if (group == PassGroup::forces) forces_();
   }
   void move_boundaries(double, double) override {}
   void shift(double) override {}
+  void shift_each(std::span<const double>) override {}
   void change_particles() override {}
+  // The particles the last search listed (empty: all), which the callbacks evaluate.
+  std::vector<std::uint8_t> listed;
+  bool evaluates(std::size_t i) const { return listed.empty() || listed[i]; }
 
  private:
   std::function<void()> rates_, forces_;
@@ -231,17 +241,117 @@ TEST(Scheme, IntervalStagesRunEveryNthStep) {
     std::vector<std::size_t> filtered;
     std::size_t step = 0;
     void search(bool) override {}
+    void search_listed(std::span<const std::uint8_t>) override {}
     void evaluate(PassGroup group) override {
       if (group == PassGroup::density_filter) filtered.push_back(step);
     }
     void move_boundaries(double, double) override {}
     void shift(double) override {}
+    void shift_each(std::span<const double>) override {}
     void change_particles() override {}
   } services;
   Scheme scheme(IntegratorKind::verlet, options);
   scheme.enable_fields(s);
   for (services.step = 0; services.step < 7; ++services.step) scheme.step(s, 0.0, 1e-3, services.step, services);
   EXPECT_EQ(services.filtered, (std::vector<std::size_t>{0, 3, 6}));
+}
+
+// Local time stepping (binned_leapfrog.cpp) on oscillators a_i = -omega_i^2 x_i + kappa sum_j
+// (x_j - x_i), each particle in a bin set by hand: only the particles the last search listed are
+// evaluated, as the solver's passes do.
+struct BinnedOscillators {
+  ParticleStore store;
+  Scheme scheme{IntegratorKind::leapfrog, {}};
+  std::vector<double> omega;
+  double kappa;
+  Services services;
+  std::size_t steps = 0;
+  double t = 0.0;
+  BinnedOscillators(std::vector<double> frequencies, std::vector<std::uint8_t> bins, double coupling)
+      : omega(std::move(frequencies)), kappa(coupling), services([this] { rates(); }, [this] { forces(); }) {
+    for (std::size_t i = 0; i < omega.size(); ++i) store.add(Particle{1.0 / (1.0 + double(i)), 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0});
+    scheme.enable_fields(store);
+    store.enable(OptionalField::time_bin);
+    store.bin = std::move(bins);
+    scheme.evaluate_initial_state(store, services);
+  }
+  void rates() {
+    for (std::size_t i = 0; i < store.size(); ++i)
+      if (services.evaluates(i)) store.drho_dt[i] = 0.0;
+  }
+  void forces() {
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      if (!services.evaluates(i)) continue;
+      double a = -omega[i] * omega[i] * store.x[i];
+      for (std::size_t j = 0; j < store.size(); ++j) a += kappa * (store.x[j] - store.x[i]);
+      store.ax[i] = a;
+      store.ay[i] = 0.0;
+    }
+  }
+  void step(double dt) {
+    const int depth = *std::max_element(store.bin.begin(), store.bin.end());
+    StepProfile profile;
+    scheme.step_in_bins(store, t, BinChoice{dt, depth, TimeStepLimit::fixed}, steps++, services, profile);
+    t += dt;
+  }
+  void run_to(double end, int coarse_steps) {
+    for (int k = 0; k < coarse_steps; ++k) step(end / coarse_steps);
+  }
+};
+
+// One bin is leapfrog (19) stage for stage: the same numbers, bit for bit.
+TEST(TimeBins, OneBinIsTheLeapfrog) {
+  BinnedOscillators binned({1.0, 3.0}, {0, 0}, 0.5);
+  BinnedOscillators plain({1.0, 3.0}, {0, 0}, 0.5);
+  for (int k = 0; k < 300; ++k) {
+    binned.step(0.01);
+    plain.scheme.step(plain.store, plain.t, 0.01, plain.steps++, plain.services);
+    plain.t += 0.01;
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(binned.store.x[i], plain.store.x[i]);
+    EXPECT_EQ(binned.store.vx[i], plain.store.vx[i]);
+    EXPECT_EQ(binned.store.vx_half[i], plain.store.vx_half[i]);
+  }
+}
+
+// Two independent oscillators, omega = 1 in bin 0 and omega = 4 in bin 2 (a quarter of the coarse
+// step, the same omega tau): each converges at second order (observed 2 +- 0.1) to cos(omega t).
+TEST(TimeBins, EachBinConvergesAtSecondOrder) {
+  std::array<std::array<double, 2>, 3> error{};
+  for (int r = 0; r < 3; ++r) {
+    BinnedOscillators o({1.0, 4.0}, {0, 2}, 0.0);
+    o.run_to(3.0, 100 << r);
+    for (std::size_t i = 0; i < 2; ++i) error[r][i] = std::abs(o.store.x[i] - std::cos(o.omega[i] * 3.0) / (1.0 + double(i)));
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(std::log2(error[0][i] / error[1][i]), 2.0, 0.1) << "particle " << i;
+    EXPECT_NEAR(std::log2(error[1][i] / error[2][i]), 2.0, 0.1) << "particle " << i;
+  }
+}
+
+// Coupled across bins (omega 1 in bin 0, omega 3 in bin 1, kappa = 1): the slow particle's force
+// reads the fast one's drifted position, the fast one's the slow one's. Against plain leapfrog at
+// a step 200 times finer, both converge at second order (observed 2 +- 0.25).
+TEST(TimeBins, CoupledBinsConvergeAtSecondOrder) {
+  BinnedOscillators reference({1.0, 3.0}, {0, 0}, 1.0);
+  reference.run_to(3.0, 60000);
+  std::array<std::array<double, 2>, 3> binned{}, fine{};
+  for (int r = 0; r < 3; ++r) {
+    BinnedOscillators b({1.0, 3.0}, {0, 1}, 1.0), f({1.0, 3.0}, {0, 0}, 1.0);
+    b.run_to(3.0, 150 << r);
+    f.run_to(3.0, 300 << r);
+    for (std::size_t i = 0; i < 2; ++i) {
+      binned[r][i] = std::abs(b.store.x[i] - reference.store.x[i]);
+      fine[r][i] = std::abs(f.store.x[i] - reference.store.x[i]);
+    }
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::printf("particle %zu: binned %.3e %.3e %.3e, plain at the fine step %.3e %.3e %.3e\n", i, binned[0][i],
+                binned[1][i], binned[2][i], fine[0][i], fine[1][i], fine[2][i]);
+    EXPECT_NEAR(std::log2(binned[0][i] / binned[1][i]), 2.0, 0.25) << "particle " << i;
+    EXPECT_NEAR(std::log2(binned[1][i] / binned[2][i]), 2.0, 0.25) << "particle " << i;
+  }
 }
 
 }  // namespace

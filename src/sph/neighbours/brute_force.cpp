@@ -8,6 +8,7 @@ void BruteForceSearch::build(const SearchInput& in, NeighbourList& out) {
   csr_.build(
       n, n,
       [&](std::size_t i, CsrBuilder::Writer& writer) {
+        if (!in.lists(i)) return writer.close(static_cast<std::uint32_t>(i));
         std::uint32_t* found = writer.room(n);
         std::size_t count = 0;
         for (std::size_t j = 0; j < n; ++j) {
@@ -18,6 +19,7 @@ void BruteForceSearch::build(const SearchInput& in, NeighbourList& out) {
         writer.close(static_cast<std::uint32_t>(i));
       },
       out);
+  out.listed.assign(in.listed.begin(), in.listed.end());
 }
 
 }  // namespace sph

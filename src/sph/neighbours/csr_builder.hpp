@@ -2,8 +2,8 @@
 // Parallel assembly of a NeighbourList, shared by the backends. A backend splits its search into
 // work items (cells, tree leaves, particles) and supplies visit(item, writer), which writes the
 // neighbour lists of the item's particles, one list after another, through the thread's Writer.
-// Each thread writes straight into its own region of the list's slots, sized from what it wrote at
-// the last build plus headroom: no per-thread copy to lay out afterwards (that copy was as large
+// Each thread writes straight into its own region of the list's slots, sized from the most it wrote
+// at a build plus headroom: no per-thread copy to lay out afterwards (that copy was as large
 // as the list, 87 B a particle of a dam break). A thread that outgrows its region (the first
 // build, a compressing flow, a change of thread count) makes the build run again with regions
 // sized by what each thread needed. Buffers persist, so a build at steady state allocates nothing.
@@ -99,7 +99,9 @@ class CsrBuilder {
       overflowed = false;
       for (Writer& w : writers_) {
         overflowed |= w.overflowed_;
-        w.capacity_ = w.overflowed_ ? w.used_ : w.used_ + w.used_ / 16 + 64;
+        // A region does not shrink: local time stepping alternates builds of every list with
+        // builds of some, and a shrunk region would make the next full build run twice.
+        w.capacity_ = w.overflowed_ ? w.used_ : std::max(w.capacity_, w.used_ + w.used_ / 16 + 64);
       }
     }
     out.count_pairs();

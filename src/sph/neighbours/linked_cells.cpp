@@ -117,6 +117,10 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
           }
         }
         for (std::size_t k = cell_start[item]; k < cell_start[item + 1]; ++k) {
+          if (!in.lists(particles_.index[k])) {
+            writer.close(particles_.index[k]);
+            continue;
+          }
           std::uint32_t* found = writer.room(candidates);
           std::size_t count = 0;
           for (std::size_t r = 0; r < runs.begin.size(); ++r)
@@ -126,6 +130,7 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
         }
       },
       out);
+  out.listed.assign(in.listed.begin(), in.listed.end());
 }
 
 }  // namespace sph

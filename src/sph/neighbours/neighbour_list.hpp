@@ -26,6 +26,11 @@ struct NeighbourList {
   // thread most of the pairs.
   static constexpr std::size_t block = 64;
   std::vector<std::size_t> work_before_block;
+  // The particles whose lists were built, when a search built only some (local time stepping
+  // searches for the particles its sub-step evaluates); empty: every particle's. A pair pass runs
+  // over these alone, and leaves the others' results as they were.
+  std::vector<std::uint8_t> listed;
+  bool has_list(std::size_t i) const { return listed.empty() || listed[i] != 0; }
 
   std::size_t size() const { return first.size(); }
   std::size_t pair_count() const { return pairs; }

@@ -20,6 +20,10 @@ namespace sph {
 struct SearchInput {
   std::span<const double> x, y, h;
   double support = 2.0;  // kernel support in units of h
+  // Whose lists to build (nonzero: build it); empty: every particle's. The others' lists are empty,
+  // and they are still found as neighbours of the listed ones.
+  std::span<const std::uint8_t> listed = {};
+  bool lists(std::size_t i) const { return listed.empty() || listed[i] != 0; }
 };
 
 inline double pair_cutoff(double h_i, double h_j, double support) {

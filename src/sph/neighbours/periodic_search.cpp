@@ -50,7 +50,12 @@ void PeriodicSearch::build(const SearchInput& in, NeighbourList& out) {
       }
   }
 
-  inner_->build(SearchInput{x_, y_, h_, in.support}, extended_);
+  listed_.clear();  // the images' own lists are not needed
+  if (!in.listed.empty()) {
+    listed_.assign(in.listed.begin(), in.listed.end());
+    listed_.resize(x_.size(), 0);
+  }
+  inner_->build(SearchInput{x_, y_, h_, in.support, listed_}, extended_);
 
   // The particles' lists, images mapped back to their particles and re-sorted.
   out.first.resize(n);
@@ -74,6 +79,7 @@ void PeriodicSearch::build(const SearchInput& in, NeighbourList& out) {
     if (has_images) std::sort(list, list + found.size());
   }
   out.count_pairs();
+  out.listed.assign(in.listed.begin(), in.listed.end());
 
   order_.clear();
   for (const std::uint32_t k : inner_->search_order())

@@ -30,6 +30,7 @@ class PeriodicSearch final : public NeighbourSearch {
   PeriodicBox box_;
   std::vector<double> x_, y_, h_;       // the particles, then their images
   std::vector<std::uint32_t> source_;   // the particle each image copies
+  std::vector<std::uint8_t> listed_;    // whose lists to build: the listed particles, not their images
   std::vector<std::uint32_t> order_;    // the inner search order without the images
   NeighbourList extended_;
 };

@@ -200,6 +200,10 @@ void QuadtreeSearch::build(const SearchInput& in, NeighbourList& out) {
         std::vector<std::uint32_t>& near = near_leaves_[static_cast<std::size_t>(omp_get_thread_num())].nodes;
         collect_near_leaves(leaf, support, near);
         for (std::uint32_t k = leaf.begin; k < leaf.end; ++k) {
+          if (!in.lists(order_[k])) {
+            writer.close(order_[k]);
+            continue;
+          }
           const double xi = particles_.x[k], yi = particles_.y[k], hi = particles_.h[k];
           for (const std::uint32_t index : near) {
             const Node& other = nodes_[index];
@@ -214,6 +218,7 @@ void QuadtreeSearch::build(const SearchInput& in, NeighbourList& out) {
         }
       },
       out);
+  out.listed.assign(in.listed.begin(), in.listed.end());
 }
 
 }  // namespace sph

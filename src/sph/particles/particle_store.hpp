@@ -42,6 +42,7 @@ enum class OptionalField : std::uint8_t {
   reference_smoothing_length,  // h0: the h that (24), (27) scale (the initial h, alpha^level h after splits)
   shift,          // shift_x, shift_y: this step's particle-shifting displacement
   viscous_velocity,  // viscous_vx, viscous_vy: the velocity the viscous terms see (a wall's ghost velocity, boundary/walls.hpp)
+  time_bin,       // bin, dt_previous: local time stepping's bin (a step of dt / 2^bin) and the particle's last step
   count
 };
 
@@ -79,6 +80,8 @@ class ParticleStore {
   std::vector<double> h0;
   std::vector<double> shift_x, shift_y;
   std::vector<double> viscous_vx, viscous_vy;
+  std::vector<std::uint8_t> bin;
+  std::vector<double> dt_previous;
 
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }
@@ -163,6 +166,10 @@ class ParticleStore {
     if (s.enabled(OptionalField::viscous_velocity)) {
       f(std::string_view("viscous_vx"), s.viscous_vx);
       f(std::string_view("viscous_vy"), s.viscous_vy);
+    }
+    if (s.enabled(OptionalField::time_bin)) {
+      f(std::string_view("time_bin"), s.bin);
+      f(std::string_view("dt_previous"), s.dt_previous);
     }
   }
 

@@ -84,9 +84,9 @@ template <class PairFunction>
   }
 }
 
-// Runs body(i) for i in [0, n), the particles of the list, each thread over a range of about
-// equal pairs (NeighbourList::share): the loop of a pass whose work is its pairs. Particles are
-// independent, so the results do not depend on the split.
+// Runs body(i) for i in [0, n), the particles of the list that have one (NeighbourList::listed),
+// each thread over a range of about equal pairs (NeighbourList::share): the loop of a pass whose
+// work is its pairs. Particles are independent, so the results do not depend on the split.
 template <class Body>
 void parallel_for_pairs(std::size_t n, const NeighbourList& list, Body&& body) {
   if (list.size() != n)
@@ -96,7 +96,12 @@ void parallel_for_pairs(std::size_t n, const NeighbourList& list, Body&& body) {
   {
     const auto [begin, end] = list.share(static_cast<std::size_t>(omp_get_thread_num()),
                                          static_cast<std::size_t>(omp_get_num_threads()));
-    for (std::size_t i = begin; i < end; ++i) body(i);
+    if (list.listed.empty()) {
+      for (std::size_t i = begin; i < end; ++i) body(i);
+    } else {
+      for (std::size_t i = begin; i < end; ++i)
+        if (list.listed[i]) body(i);
+    }
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "sph/particles/particle_store.hpp"
@@ -39,8 +40,10 @@ struct ShiftingOptions {
 class ParticleShifting {
  public:
   virtual ~ParticleShifting() = default;
-  // Computes this step's shift from the current pairs into shift_x, shift_y and moves the fluid.
-  virtual void apply(ParticleStore& store, const NeighbourList& neighbours, double dt) = 0;
+  // Computes this step's shift from the current pairs into shift_x, shift_y and moves the fluid:
+  // the particles with a list (NeighbourList::listed), over dt, or over steps[i] when given (local
+  // time stepping).
+  virtual void apply(ParticleStore& store, const NeighbourList& neighbours, double dt, std::span<const double> steps = {}) = 0;
   virtual PairColumns columns() const = 0;
 };
 
@@ -54,18 +57,19 @@ class LindShifting final : public ParticleShifting {
   static constexpr PairColumns kColumns{.kernel_ratio = kTensile};
   PairColumns columns() const override { return kColumns; }
 
-  void apply(ParticleStore& s, const NeighbourList& list, double dt) override {
+  void apply(ParticleStore& s, const NeighbourList& list, double dt, std::span<const double> steps = {}) override {
     const std::size_t n = s.size();
     volume_.resize(n);
     correction_.resize(n);
     parallel_for_particles(n, [&](std::size_t i) { volume_[i] = s.m[i] / s.rho[i]; });
     parallel_for_pairs(n, list, [&](std::size_t i) {
-      const Shift shift = s.kind[i] == ParticleKind::fluid ? displacement(s, list, i, dt) : Shift{};
+      const Shift shift = s.kind[i] == ParticleKind::fluid ? displacement(s, list, i, steps.empty() ? dt : steps[i]) : Shift{};
       s.shift_x[i] = shift.dr.x();
       s.shift_y[i] = shift.dr.y();
       correction_[i] = shift.change;
     });
     parallel_for_particles(n, [&](std::size_t i) {
+      if (!list.has_list(i)) return;
       s.x[i] += s.shift_x[i];
       s.y[i] += s.shift_y[i];
       s.rho[i] += correction_[i].x();

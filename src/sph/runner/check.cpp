@@ -1,6 +1,7 @@
 #include "sph/runner/check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "sph/scene/size_estimate.hpp"
@@ -15,6 +16,25 @@ std::string line(const char* format, auto... values) {
   char text[400];
   std::snprintf(text, sizeof text, format, values...);
   return text;
+}
+
+// The bins the first coarse step would use, and what they save against every particle at the
+// finest step.
+std::string describe_bins(const ParticleStore& store, const Solver& solver, const SolverOptions& o) {
+  ParticleStore binned = store;
+  ParticleSteps steps;
+  particle_time_steps(binned, o.time_step, o.eos, steps);
+  const BinChoice bins = assign_time_bins(binned, steps, solver.neighbours(), *o.time_bins);
+  std::string counts;
+  double evaluations = 0.0;
+  const std::vector<std::size_t> per_bin = bin_counts(binned);
+  for (std::size_t k = 0; k < per_bin.size(); ++k) {
+    counts += (k ? ", " : "") + std::to_string(per_bin[k]);
+    evaluations += std::ldexp(static_cast<double>(per_bin[k]), static_cast<int>(k));
+  }
+  const double finest = static_cast<double>(binned.size()) * std::ldexp(1.0, bins.depth);
+  return line("  bins:      coarse dt %.3g s in %d sub-steps; particles by bin (dt, dt/2, ...): %s; %.3g evaluations a coarse step, %.2f of every particle at the finest step\n",
+              bins.dt, 1 << bins.depth, counts.c_str(), evaluations, evaluations / finest);
 }
 
 }  // namespace
@@ -39,6 +59,7 @@ std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir
                  e.memory_bytes / 1e6, e.neighbours, e.picture_bytes / 1e6, memory / 1e9);
   report += line("  first dt:  %.3g s (%s limit): %.3g steps to end_time = %g s if it held\n", first.dt,
                  std::string(to_string(first.limit)).c_str(), scene.end_time / first.dt, scene.end_time);
+  if (built.solver.time_bins) report += describe_bins(store, solver, built.solver);
   report += line("  output:    %.0f output times (every %g s), about %.3g MB (VTK %s, %zu pictures, movie %s); %.3g GB free for %s\n",
                  e.frames, scene.output.interval, e.disk_bytes / 1e6, scene.output.vtk ? "on" : "off",
                  scene.output.picture_times.size(), scene.output.movie ? "on" : "off", disk / 1e9, out_dir.c_str());

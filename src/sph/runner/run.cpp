@@ -164,6 +164,12 @@ void summarise_run(const Scene& scene, const Solver& solver, const ParticleStore
   s["fluid_particles"] = static_cast<Json::UInt64>(fluid);
   s["wall_particles"] = static_cast<Json::UInt64>(walls);
   s["steps"] = static_cast<Json::UInt64>(solver.steps());
+  if (scene.solver.time_bins) {  // the coarse steps' sub-steps, and each bin's particles at the last step
+    s["time_bins"]["sub_steps"] = static_cast<Json::UInt64>(solver.sub_steps());
+    s["time_bins"]["particle_evaluations"] = static_cast<Json::UInt64>(solver.particle_evaluations());
+    s["time_bins"]["last_step"] = Json::arrayValue;
+    for (const std::size_t count : bin_counts(store)) s["time_bins"]["last_step"].append(static_cast<Json::UInt64>(count));
+  }
   s["sim_time"] = solver.time();
   s["end_time"] = scene.end_time;
   s["wall_seconds"] = wall_seconds;

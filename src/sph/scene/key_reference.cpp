@@ -22,6 +22,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> coverage() {
        "zones: [{circle: {centre: [0.1, 0.1], radius: 0.05}}, {ellipse: {centre: [0.1, 0.2], axes: [0.05, 0.02], angle: 30}}, "
        "{polygon: [[0, 0], [0.1, 0], [0, 0.1]]}, {rectangle: [0, 0, 0.05, 0.05]}]}"},
       {"smoothing_length={form: akde, k: 1, eps: 0.5}", "kernel=liq", "liq_x_s=0.3", "integrator=leapfrog"},
+      {"integrator=leapfrog", "time_bins={bins: 3}"},
       {"smoothing_length=density", "density=summation", "density_diffusion=off", "shifting=off"},
       {"h_over_dp=1.5", "kernel=wendland", "neighbour_search=quadtree"},
   };

@@ -801,6 +801,14 @@ void read_time_stepping(const SceneSection& top, Scene& scene) {
   if (!t.adaptive) require(t.fixed_dt > 0.0, top, "dt", "a fixed time step needs dt > 0");
   scene.end_time = top.number("end_time", 1.0);
   require(scene.end_time >= 0.0, top, "end_time", "must be >= 0, got " + std::to_string(scene.end_time));
+  // Local time stepping (time/time_bins.hpp): `time_bins: on` or {bins: N}.
+  if (const auto bins = top.switchable_section("time_bins")) {
+    TimeBinOptions b;
+    b.bins = whole_at_least(*bins, "bins", b.bins, 1);
+    require(b.bins <= 8, *bins, "bins", "at most 8 (steps down to dt / 128)");
+    bins->finish();
+    scene.solver.time_bins = b;
+  }
 }
 
 // When and what a run writes: the output interval, the frames, the pictures, the movie.
@@ -957,6 +965,22 @@ void check_fixed_time_step(const SceneSection& top, const Scene& scene) {
 }
 
 // The methods that work on the integrated density need it: density: continuity.
+// What time bins step (time/binned_leapfrog.cpp): the leapfrog, an integrated density, an h that
+// no pass sets from the state of every particle.
+void check_time_bins(const SceneSection& top, const Scene& scene) {
+  const SolverOptions& o = scene.solver;
+  if (!o.time_bins) return;
+  if (o.integrator != IntegratorKind::leapfrog)
+    top.fail("time_bins", "step the leapfrog (19) only: position Verlet evaluates each particle at its own step's "
+                          "midpoint, where its neighbours in other bins are not (integrator: leapfrog)");
+  if (o.density != DensityForm::continuity)
+    top.fail("time_bins", "need density: continuity (a summation (18) would mix densities of different times)");
+  const SmoothingLengthForm h = o.smoothing_length.form;
+  if (h != SmoothingLengthForm::fixed && h != SmoothingLengthForm::rate)
+    top.fail("time_bins", "need h fixed or integrated by (26) (smoothing_length: rate): (24), (25) and AKDE set "
+                          "every particle's h at each search, also of particles between their steps");
+}
+
 void check_methods_need_continuity(const SceneSection& top, const Scene& scene) {
   const SolverOptions& o = scene.solver;
   if (o.density == DensityForm::continuity) return;
@@ -1098,6 +1122,7 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source_name,
   // this machine stops.
   check_fixed_time_step(top, scene);
   check_methods_need_continuity(top, scene);
+  check_time_bins(top, scene);
   refuse_if_too_big(estimate_run(scene), available_memory_bytes(), std::numeric_limits<double>::infinity());
   check_plates_and_outlets(top, scene);
   check_openings(top, scene);

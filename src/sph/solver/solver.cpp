@@ -277,6 +277,23 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
       openings_(options_.openings, options_.kernel, options_.eos),
       scheme_(options_.integrator, scheme_options(options_)) {
   scheme_.enable_fields(store_);
+  if (options_.time_bins) {
+    const SchemeOptions scheme = scheme_options(options_);
+    if (options_.integrator != IntegratorKind::leapfrog)
+      throw std::invalid_argument("time_bins step the leapfrog (19) only: position Verlet evaluates every particle at "
+                                  "its own step's midpoint, where its neighbours in other bins are not (use "
+                                  "integrator: leapfrog)");
+    if (!scheme.continuity)
+      throw std::invalid_argument("time_bins need density: continuity (a summation (18) would mix particles' densities "
+                                  "of different times)");
+    if (scheme.smoothing_length_from_state)
+      throw std::invalid_argument("time_bins need h fixed or integrated by (26) (smoothing_length: rate): (24), (25) "
+                                  "and AKDE set every particle's h at each search, also of particles between their steps");
+    if (options_.time_bins->bins < 1 || options_.time_bins->bins > 8)
+      throw std::invalid_argument("time_bins.bins is " + std::to_string(options_.time_bins->bins) +
+                                  "; choose 1 to 8 bins (steps of dt down to dt / 128)");
+    store_.enable(OptionalField::time_bin);
+  }
   if (needs_strain_rate(options_)) store_.enable(OptionalField::strain_rate);
   if (options_.shifting) store_.enable(OptionalField::shift);
   if (options_.walls.model == WallModel::adami && viscous_terms_read_walls(options_)) store_.enable(OptionalField::viscous_velocity);
@@ -330,7 +347,7 @@ Solver::~Solver() = default;
 
 void Solver::persist(io::Archive& archive) {
   archive.section("solver");
-  archive(time_, steps_, removed_at_outlets_, removed_escaped_, split_count_, merge_count_, drained_mass_, escaped_mass_);
+  archive(time_, steps_, sub_steps_, particle_evaluations_, removed_at_outlets_, removed_escaped_, split_count_, merge_count_, drained_mass_, escaped_mass_);
   if (archive.loading() && !(std::isfinite(time_) && time_ >= 0.0 && std::isfinite(drained_mass_) && std::isfinite(escaped_mass_)))
     archive.refuse("the time " + std::to_string(time_) + " s and drained masses " + std::to_string(drained_mass_) + ", " +
                    std::to_string(escaped_mass_));
@@ -361,6 +378,15 @@ void Solver::refuse_summation_on_a_free_surface(const K& kernel) const {
 
 std::vector<std::string> Solver::stage_names() const {
   std::vector<std::string> names;
+  if (options_.time_bins) {  // binned_leapfrog.cpp
+    names = {"each sub-step: leapfrog_kick (the particles starting a step)", "leapfrog_drift 1/2^depth"};
+    if (options_.shifting) names.emplace_back("shift (the particles starting a step)");
+    names.insert(names.end(), {"leapfrog_predict (all)", "search (the particles ending a step)", "evaluate density",
+                               "evaluate forces", "at the coarse step's end: change_particles, search (all)"});
+    if (options_.shepard_interval > 0)
+      names.push_back("evaluate density_filter every " + std::to_string(options_.shepard_interval) + " steps");
+    return names;
+  }
   for (const Stage& stage : scheme_.stages()) names.push_back(stage_name(stage));
   return names;
 }
@@ -395,9 +421,11 @@ void drop_boundary_pairs(const ParticleStore& s, NeighbourList& list) {
 
 }  // namespace
 
-void Solver::build_neighbours(bool pilot) {
+void Solver::build_neighbours(bool pilot) { build_neighbours(neighbours_, pilot, {}); }
+
+void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed) {
   try {
-    search_->build(SearchInput{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_}, neighbours_);
+    search_->build(SearchInput{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_, listed}, list);
   } catch (const std::invalid_argument& e) {
     throw SimulationError("at t = " + std::to_string(time_) + " s (step " + std::to_string(steps_) + "): " + e.what());
   }
@@ -405,7 +433,7 @@ void Solver::build_neighbours(bool pilot) {
   // newtonian_stress.hpp) and feel no force: only summation density (18) reads a pair of two
   // boundary particles. In a dam break they were a third of the pairs (the tank's walls reach
   // far above the water), and every pass walked them.
-  if (options_.density != DensityForm::summation) drop_boundary_pairs(store_, neighbours_);
+  if (options_.density != DensityForm::summation) drop_boundary_pairs(store_, list);
 }
 
 void Solver::search(bool pilot) {
@@ -421,11 +449,19 @@ void Solver::search(bool pilot) {
     sorted_this_step_ = true;
   }
   profile_.time(StepProfile::neighbours, [&] { build_neighbours(pilot); });
-  if (!pilot) profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, neighbours_, pair_columns_); });
+  if (pilot) return;
+  profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, neighbours_, pair_columns_); });
+  evaluated_ = &neighbours_;
+}
+
+void Solver::search_listed(std::span<const std::uint8_t> listed) {
+  profile_.time(StepProfile::neighbours, [&] { build_neighbours(listed_neighbours_, false, listed); });
+  profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, listed_neighbours_, pair_columns_); });
+  evaluated_ = &listed_neighbours_;
 }
 
 void Solver::evaluate(PassGroup group) {
-  for (auto& pass : groups_[static_cast<std::size_t>(group)]) pass->run(store_, neighbours_);
+  for (auto& pass : groups_[static_cast<std::size_t>(group)]) pass->run(store_, *evaluated_);
 }
 
 void Solver::move_boundaries(double t0, double t1) {
@@ -436,7 +472,12 @@ void Solver::move_boundaries(double t0, double t1) {
 }
 
 void Solver::shift(double dt) {
-  shifting_->apply(store_, neighbours_, dt);
+  shifting_->apply(store_, *evaluated_, dt);
+  wrap_periodic();
+}
+
+void Solver::shift_each(std::span<const double> steps) {
+  shifting_->apply(store_, *evaluated_, 0.0, steps);
   wrap_periodic();
 }
 
@@ -458,6 +499,7 @@ void Solver::change_particles() {
 }
 
 StepReport Solver::step(double max_dt) {
+  if (options_.time_bins) return step_in_bins(max_dt);
   TimeStepChoice choice{0.0, TimeStepLimit::fixed};
   profile_.time(StepProfile::time_step, [&] { choice = choose_time_step(store_, options_.time_step, options_.eos); });
   StepReport report{choice.dt, choice.limit};
@@ -471,8 +513,31 @@ StepReport Solver::step(double max_dt) {
   scheme_.step(store_, time_, report.dt, steps_, *this, profile_);
   time_ += report.dt;
   ++steps_;
+  ++sub_steps_;
+  particle_evaluations_ += store_.size();
   profile_.time(StepProfile::check, [&] { check_state(); });
   return report;
+}
+
+StepReport Solver::step_in_bins(double max_dt) {
+  BinChoice bins;
+  profile_.time(StepProfile::time_step, [&] {
+    particle_time_steps(store_, options_.time_step, options_.eos, particle_steps_);
+    bins = assign_time_bins(store_, particle_steps_, neighbours_, *options_.time_bins, max_dt);
+  });
+  if (!(bins.dt > 0.0) || !std::isfinite(bins.dt)) {
+    std::ostringstream os;
+    os << "time step became " << bins.dt << " (limit: " << to_string(bins.limit) << ") at t = " << time_;
+    throw SimulationError(os.str());
+  }
+  sorted_this_step_ = false;
+  for (const std::uint8_t k : store_.bin) particle_evaluations_ += std::size_t{1} << k;
+  scheme_.step_in_bins(store_, time_, bins, steps_, *this, profile_);
+  time_ += bins.dt;
+  ++steps_;
+  sub_steps_ += std::size_t{1} << bins.depth;
+  profile_.time(StepProfile::check, [&] { check_state(); });
+  return {bins.dt, bins.limit};
 }
 
 void Solver::wrap_periodic() {

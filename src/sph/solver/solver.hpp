@@ -33,6 +33,7 @@
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/refinement/refinement.hpp"
 #include "sph/time/scheme.hpp"
+#include "sph/time/time_bins.hpp"
 #include "sph/time/time_step.hpp"
 
 namespace sph {
@@ -126,6 +127,7 @@ struct SolverOptions {
   std::optional<RefinementOptions> refinement;  // particle splitting (and merging)
   double gravity_x = 0.0, gravity_y = -9.81;
   TimeStepOptions time_step;
+  std::optional<TimeBinOptions> time_bins;  // local time stepping (leapfrog, continuity, h fixed or by (26))
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
   PairData pair_data = PairData::store;  // the pairs' kernel values: once by the search, or by every pass
   Domain domain;
@@ -175,7 +177,11 @@ class Solver final : private StepServices {
   StepReport step(double max_dt = std::numeric_limits<double>::infinity());
 
   double time() const { return time_; }
+  // Steps so far; with time bins, coarse steps, and sub_steps() counts their sub-steps.
   std::size_t steps() const { return steps_; }
+  std::size_t sub_steps() const { return sub_steps_; }
+  // The particles' pair-pass evaluations so far (a particle in bin k is evaluated 2^k times a step).
+  std::size_t particle_evaluations() const { return particle_evaluations_; }
   // Particles split and groups merged so far.
   std::size_t split_count() const { return split_count_; }
   std::size_t merge_count() const { return merge_count_; }
@@ -208,6 +214,8 @@ class Solver final : private StepServices {
   template <class K>
   void assemble(const K& kernel);
   void build_neighbours(bool pilot = false);
+  void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed);
+  StepReport step_in_bins(double max_dt);
   void check_state() const;
   template <class K>
   void refuse_summation_on_a_free_surface(const K& kernel) const;
@@ -221,9 +229,11 @@ class Solver final : private StepServices {
 
   // StepServices: what the scheme's stages ask of the solver.
   void search(bool pilot) override;
+  void search_listed(std::span<const std::uint8_t> listed) override;
   void evaluate(PassGroup group) override;
   void move_boundaries(double t0, double t1) override;
   void shift(double dt) override;
+  void shift_each(std::span<const double> steps) override;
   void change_particles() override;
 
   ParticleStore& store_;
@@ -239,11 +249,14 @@ class Solver final : private StepServices {
   std::array<std::vector<std::unique_ptr<Pass>>, 6> groups_;  // by PassGroup
   std::unique_ptr<ParticleShifting> shifting_;
   std::unique_ptr<Refinement> refinement_;
-  NeighbourList neighbours_;
+  NeighbourList neighbours_;          // of every particle, from the last full search
+  NeighbourList listed_neighbours_;   // time bins: of the particles a sub-step evaluates
+  const NeighbourList* evaluated_ = &neighbours_;  // the lists the passes and the shift run over
+  ParticleSteps particle_steps_;      // time bins: each particle's own step
   CellGrid sort_grid_;
   std::vector<std::uint8_t> remove_flag_;
   double time_ = 0.0;
-  std::size_t steps_ = 0;
+  std::size_t steps_ = 0, sub_steps_ = 0, particle_evaluations_ = 0;
   bool sorted_this_step_ = true;  // the initial evaluation does not sort; step() does, every sort_interval steps
   std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
   std::size_t split_count_ = 0, merge_count_ = 0;

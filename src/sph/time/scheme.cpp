@@ -8,25 +8,16 @@
 
 #include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
+#include "sph/time/particle_updates.hpp"
 
 namespace sph {
 
 namespace {
 
-bool moves(const ParticleStore& s, std::size_t i) { return s.kind[i] == ParticleKind::fluid; }
-
-// A density after an update: fluid and outflow layers as integrated, walls no lower than the
-// floor; an open boundary's buffer keeps the density its opening set (prescribed or extrapolated).
-double floored_density(const ParticleStore& s, std::size_t i, double rho, double floor) {
-  if (s.kind[i] == ParticleKind::buffer) return s.rho[i];
-  return s.kind[i] != ParticleKind::wall || rho >= floor ? rho : floor;
-}
-
-// (26): dh/dt = -(h / (d rho)) drho/dt, d = 2. Only fluid particles change h: boundary
-// particles are a fixed lattice and keep theirs.
-double smoothing_length_rate(const ParticleStore& s, std::size_t i) {
-  return moves(s, i) ? -s.h[i] / (2.0 * s.rho[i]) * s.drho_dt[i] : 0.0;
-}
+using detail::floored_density;
+using detail::moves;
+using detail::smoothing_length_rate;
+using detail::start_half_steps;
 
 void drift(ParticleStore& s, double dt) {
   parallel_for_particles(s.size(), [&](std::size_t i) {
@@ -92,14 +83,6 @@ void leapfrog_predict(ParticleStore& s, double dt, double floor) {
     s.vx[i] = s.vx_half[i] + half * s.ax[i];
     s.vy[i] = s.vy_half[i] + half * s.ay[i];
   });
-}
-
-// The half-step state starts from the initial one: dt_{-1} = 0, so v^{1/2} = v^0 + dt/2 a^0.
-void start_half_steps(ParticleStore& s, bool smoothing_length) {
-  s.vx_half = s.vx;
-  s.vy_half = s.vy;
-  s.rho_half = s.rho;
-  if (smoothing_length) s.h_half = s.h;
 }
 
 // Runs f<kDensity, kSmoothingLength>() with the flags as compile-time constants.

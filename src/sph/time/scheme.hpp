@@ -21,6 +21,7 @@
 
 #include "sph/particles/particle_store.hpp"
 #include "sph/time/step_profile.hpp"
+#include "sph/time/time_bins.hpp"
 
 namespace sph {
 
@@ -67,11 +68,16 @@ class StepServices {
  public:
   virtual ~StepServices() = default;
   virtual void search(bool pilot) = 0;
+  // Local time stepping: the lists of the listed particles alone (nonzero entries), which the
+  // next evaluations and shift then run over.
+  virtual void search_listed(std::span<const std::uint8_t> listed) = 0;
   virtual void evaluate(PassGroup group) = 0;
   // Moves the walls with a prescribed motion from t0 to t1 and wraps periodic axes.
   virtual void move_boundaries(double t0, double t1) = 0;
   // Particle shifting over a step of dt, from the current pairs; wraps periodic axes.
   virtual void shift(double dt) = 0;
+  // The same for the listed particles of the last search, each over its own step.
+  virtual void shift_each(std::span<const double> steps) = 0;
   virtual void change_particles() = 0;
 };
 
@@ -114,6 +120,11 @@ class Scheme {
     StepProfile ignored;
     run(stages_, store, t, dt, step, services, ignored);
   }
+  // One coarse step of local time stepping (leapfrog only): 2^bins.depth sub-steps, a particle in
+  // bin k kicked every 2^(depth - k) of them (time/binned_leapfrog.cpp). Needs the rates of every
+  // particle at t and the full lists, and leaves them so at t + bins.dt.
+  void step_in_bins(ParticleStore& store, double t, const BinChoice& bins, std::size_t step, StepServices& services,
+                    StepProfile& profile);
   void evaluate_initial_state(ParticleStore& store, StepServices& services) {
     StepProfile ignored;
     run(initial_, store, 0.0, 0.0, 0, services, ignored);
@@ -136,6 +147,9 @@ class Scheme {
   // half-step state has been started from the initial one.
   double previous_dt_ = 0.0;
   bool started_ = false;
+  // Local time stepping's sub-step scratch: each particle's step and whether it starts or ends one.
+  std::vector<double> particle_step_;
+  std::vector<std::uint8_t> starting_, ending_;
 };
 
 }  // namespace sph

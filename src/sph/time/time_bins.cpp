@@ -1,0 +1,129 @@
+#include "sph/time/time_bins.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/particles/parallel.hpp"
+
+namespace sph {
+
+void particle_time_steps(const ParticleStore& s, const TimeStepOptions& o, const TaitEquationOfState& eos,
+                         ParticleSteps& steps) {
+  const std::size_t n = s.size();
+  steps.dt.resize(n);
+  steps.limit.resize(n);
+  const bool has_acceleration = s.enabled(OptionalField::acceleration);
+  parallel_for_particles(n, [&](std::size_t i) {
+    if (!o.adaptive) {
+      steps.dt[i] = o.fixed_dt, steps.limit[i] = TimeStepLimit::fixed;
+      return;
+    }
+    const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+    double dt = o.cfl * s.h[i] / (eos.sound_speed(s.rho[i]) + speed);
+    TimeStepLimit limit = TimeStepLimit::acoustic;
+    if (has_acceleration && s.kind[i] == ParticleKind::fluid) {
+      const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i]);
+      const double force = a > 0.0 ? o.cfl * std::sqrt(s.h[i] / a) : dt;
+      if (force < dt) dt = force, limit = TimeStepLimit::force;
+    }
+    const double nu = o.mu / eos.rho0 + o.artificial_viscosity * eos.c0 * s.h[i] / 8.0;
+    if (nu > 0.0) {
+      const double viscous = 0.125 * s.h[i] * s.h[i] / nu;
+      if (viscous < dt) dt = viscous, limit = TimeStepLimit::viscous;
+    }
+    steps.dt[i] = dt, steps.limit[i] = limit;
+  });
+}
+
+namespace {
+
+// The smallest k with dt / 2^k <= own (at most max_bin).
+std::uint8_t bin_of(double dt, double own, int max_bin) {
+  int k = 0;
+  while (k < max_bin && dt / static_cast<double>(1u << k) > own) ++k;
+  return static_cast<std::uint8_t>(k);
+}
+
+// No particle more than one bin coarser than a neighbour: sweeps that raise a bin to its finest
+// neighbour's less one, until none changes (a bin travels one neighbour a sweep, so depth sweeps
+// at most). Each sweep reads the last one's bins: the same on any thread count.
+void limit_by_neighbours(ParticleStore& s, const NeighbourList& list, int depth) {
+  std::vector<std::uint8_t> raised(s.bin);
+  for (int sweep = 0; sweep < depth; ++sweep) {
+    bool changed = false;
+#pragma omp parallel for reduction(|| : changed) schedule(static) if (s.size() >= min_particles_for_threads)
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::uint8_t k = s.bin[i];
+      for (const std::uint32_t j : list.of(i))
+        if (s.bin[j] > k + 1) k = static_cast<std::uint8_t>(s.bin[j] - 1);
+      raised[i] = k;
+      changed = changed || k != s.bin[i];
+    }
+    s.bin.swap(raised);  // every entry of raised is written by the next sweep
+    if (!changed) break;
+  }
+}
+
+}  // namespace
+
+BinChoice assign_time_bins(ParticleStore& s, const ParticleSteps& steps, const NeighbourList& neighbours,
+                           const TimeBinOptions& options, double max_dt) {
+  const std::size_t n = s.size();
+  const int most = std::max(1, options.bins);
+  const auto finest = std::min_element(steps.dt.begin(), steps.dt.end());
+  if (finest == steps.dt.end()) return {std::min(max_dt, std::numeric_limits<double>::max()), 0, TimeStepLimit::output};
+  const double dt_min = *finest;
+  // A coarse step dt puts particle i in bin k_i = ceil(log2(dt / dt_i)), and a unit of time costs
+  // (sum_i 2^k_i pairs_i + sub_step_cost n 2^depth) / dt. The cost falls as 1 / dt between the
+  // steps where a particle drops a bin, so the candidates are dt_min 2^(c / 16), c / 16 < bins - 1,
+  // costed from a histogram of log2(dt_i / dt_min) in sixteenths weighted by the particles' pairs:
+  // the best within 2^(1/16). (The steps of particles whose h a split halved are a factor 2 apart
+  // give or take their sound speeds, so dt_min 2^m alone would often put the coarse particles one
+  // bin too fine.)
+  constexpr int per_octave = 16;
+  const int candidates = (most - 1) * per_octave + 1;
+  std::vector<double> pairs(static_cast<std::size_t>(candidates), 0.0), particles(static_cast<std::size_t>(candidates), 0.0);
+  double* const pairs_by = pairs.data();
+  double* const particles_by = particles.data();
+  const bool listed = neighbours.size() == n;
+#pragma omp parallel for reduction(+ : pairs_by[:candidates], particles_by[:candidates]) if (n >= min_particles_for_threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sixteenths = std::floor(per_octave * std::log2(steps.dt[i] / dt_min));
+    const auto b = static_cast<std::size_t>(std::clamp(sixteenths, 0.0, static_cast<double>(candidates - 1)));
+    pairs_by[b] += listed ? neighbours.count[i] : 0.0;
+    particles_by[b] += 1.0;
+  }
+  double best_dt = dt_min, best_cost = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < candidates; ++c) {
+    double evaluations = 0.0;
+    int depth = 0;
+    for (int b = 0; b < candidates; ++b) {
+      if (particles[static_cast<std::size_t>(b)] == 0.0) continue;
+      const int k = c > b ? (c - b + per_octave - 1) / per_octave : 0;
+      evaluations += std::ldexp(pairs[static_cast<std::size_t>(b)], k);
+      depth = std::max(depth, k);
+    }
+    const double dt = dt_min * std::exp2(static_cast<double>(c) / per_octave);
+    const double cost = (evaluations + sub_step_cost * static_cast<double>(n) * std::ldexp(1.0, depth)) / dt;
+    if (cost < best_cost * (1.0 - 1e-12)) best_dt = dt, best_cost = cost;  // a tie goes to the shorter step
+  }
+  BinChoice choice{best_dt, 0, steps.limit[static_cast<std::size_t>(finest - steps.dt.begin())]};
+  if (max_dt < choice.dt) choice.dt = max_dt, choice.limit = TimeStepLimit::output;
+  s.bin.resize(n);
+  parallel_for_particles(n, [&](std::size_t i) { s.bin[i] = bin_of(choice.dt, steps.dt[i], most - 1); });
+  const std::uint8_t deepest = n ? *std::max_element(s.bin.begin(), s.bin.end()) : 0;
+  choice.depth = deepest;
+  if (deepest > 0) limit_by_neighbours(s, neighbours, deepest);
+  return choice;
+}
+
+std::vector<std::size_t> bin_counts(const ParticleStore& s) {
+  std::vector<std::size_t> counts;
+  for (const std::uint8_t k : s.bin) {
+    if (k >= counts.size()) counts.resize(k + 1u, 0);
+    ++counts[k];
+  }
+  return counts;
+}
+
+}  // namespace sph

@@ -1,0 +1,56 @@
+#pragma once
+// Local time stepping: particles advance in power-of-two time bins (the hierarchical steps of
+// Gadget, Springel 2005, and SWIFT). A coarse step of dt is 2^depth sub-steps; a particle in bin k
+// steps dt / 2^k, from its own limits (the acoustic, force and viscous limits of time_step.hpp,
+// each with the particle's own h, c, v and a), and no particle is more than one bin coarser than
+// any neighbour (Saitoh & Makino 2009's limiter, at its tightest): a particle that is struck by a
+// fast neighbour sees it coming within its own step. Bins are set at each coarse step, when every
+// particle is at the end of its step.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "sph/neighbours/neighbour_list.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/physics/equation_of_state.hpp"
+#include "sph/time/time_step.hpp"
+
+namespace sph {
+
+struct TimeBinOptions {
+  int bins = 4;  // at most this many: steps of dt, dt/2, ... dt/2^(bins-1)
+};
+
+// Each particle's own step from the limits of time_step.hpp, and which limit set it.
+struct ParticleSteps {
+  std::vector<double> dt;
+  std::vector<TimeStepLimit> limit;
+};
+void particle_time_steps(const ParticleStore& store, const TimeStepOptions& options, const TaitEquationOfState& eos,
+                         ParticleSteps& steps);
+
+struct BinChoice {
+  double dt = 0.0;  // the coarse step
+  int depth = 0;    // its sub-steps: 2^depth
+  TimeStepLimit limit = TimeStepLimit::acoustic;  // what set the finest particle's step (or output)
+};
+
+// The work of a coarse step in bins, in units of one pair of a pair pass: a particle's evaluation
+// costs its pairs, and every sub-step costs every particle about sub_step_cost pairs besides (the
+// drift, the prediction, the search's binning, the per-particle parts of the passes).
+inline constexpr double sub_step_cost = 4.0;
+
+// Chooses the coarse step that costs least, between dt_min and dt_min 2^(bins - 1) (dt_min the
+// smallest particle's step) and no longer than max_dt, and writes each particle's bin into
+// store.bin: the smallest k with dt / 2^k <= its own step, raised by the neighbour rule over
+// `neighbours` (full lists).
+BinChoice assign_time_bins(ParticleStore& store, const ParticleSteps& steps, const NeighbourList& neighbours,
+                           const TimeBinOptions& options, double max_dt = std::numeric_limits<double>::infinity());
+
+// How many particles each bin holds (index: bin).
+std::vector<std::size_t> bin_counts(const ParticleStore& store);
+
+}  // namespace sph
