@@ -148,11 +148,11 @@ INSTANTIATE_TEST_SUITE_P(
         // ids of the inlet's copies, the openings' counts.
         Case{"open_boundaries", "channel", {"resolution=10", "end_time=0.6", "output_interval=0.1", "integrator=leapfrog"}, 0.25,
              0.45, "openings.inlet.particles_in"},
-        // Time bins over a refined zone: each particle's last step, the bins set at the first
-        // step after the resume from the restored rates and lists.
+        // Time bins over a refined zone (two bins from the first step): each particle's last step,
+        // the bins set at the first step after the resume from the restored rates and lists.
         Case{"time_bins", "dam_break",
-             {"resolution=10", "end_time=0.06", "output_interval=0.01", "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]",
-              "integrator=leapfrog", "time_bins=on"},
+             {"resolution=10", "end_time=0.06", "output_interval=0.01", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+              "refinement.transition=4", "integrator=leapfrog", "time_bins=on"},
              0.025, 0.045, "time_bins.sub_steps"}),
     [](const ::testing::TestParamInfo<Case>& test) { return test.param.name; });
 
