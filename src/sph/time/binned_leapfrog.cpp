@@ -96,7 +96,6 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
     profile.time(StepProfile::density, [&] { services.evaluate(PassGroup::density); });
     profile.time(StepProfile::forces, [&] { services.evaluate(PassGroup::forces); });
   }
-  previous_dt_ = bins.dt;
 }
 
 }  // namespace sph
