@@ -77,6 +77,14 @@ void LinkedCellSearch::build(const SearchInput& in, NeighbourList& out) {
       n, cells,
       [&](std::size_t item, CsrBuilder::Writer& writer) {
         if (cell_start[item] == cell_start[item + 1]) return;
+        if (!in.listed.empty()) {  // a cell none of whose particles is listed gets empty lists, and no runs
+          bool any = false;
+          for (std::size_t k = cell_start[item]; k < cell_start[item + 1] && !any; ++k) any = in.lists(particles_.index[k]);
+          if (!any) {
+            for (std::size_t k = cell_start[item]; k < cell_start[item + 1]; ++k) writer.close(particles_.index[k]);
+            return;
+          }
+        }
         const std::size_t cx = item % nx, cy = item / nx;
         const double h_cell = one_h ? h_max : cell_h_max_[item];
         // How many cells away a neighbour can be (at least 1: the cells are no smaller than the
