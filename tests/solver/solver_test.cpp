@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "sph/scene/builtin_scenes.hpp"
 #include "sph/scene/scene.hpp"
@@ -87,6 +90,54 @@ fluid:
   EXPECT_NEAR(after.py, before.py, 1e-12 * momentum_scale);
 }
 
+// The same blob with its left half refined, under leapfrog, without and with time bins. Without
+// them every pair's two forces are evaluated together and momentum is conserved to round-off; with
+// them a pair across two bins is evaluated at the two particles' own times, and momentum drifts.
+// The drift is printed (docs/reports/refinement.md#local-time-stepping) and held below 1 % of the
+// momentum scale.
+TEST(Solver, TimeBinsConserveMassAndDriftInMomentum) {
+  const double dp = 0.01;
+  double drift[2] = {0.0, 0.0};
+  for (const bool bins : {false, true}) {
+    std::vector<std::string> sets = {"integrator=leapfrog", "refinement.zones=[{rectangle: [0, 0, 0.15, 0.2]}]",
+                                     "refinement.transition=4"};
+    if (bins) sets.push_back("time_bins=on");
+    Scene scene = parse_scene(R"(
+dp: 0.01
+kernel: cubic
+c0: 20
+viscosity: 1.0e-2
+artificial_viscosity: 0.1
+gravity: [0, 0]
+fluid:
+  - rectangle: [0, 0, 0.3, 0.2]
+    pressure: zero
+)", "blob", sets);
+    BuiltScene built = build_scene(scene);
+    ParticleStore& s = built.particles;
+    std::mt19937 rng(1);
+    std::normal_distribution<double> u(0.0, 0.5);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.vx[i] = u(rng);
+      s.vy[i] = u(rng);
+      s.x[i] += 0.1 * dp * u(rng);
+    }
+    Solver solver(s, built.solver);  // splits the zone: the totals are of the refined blob
+    const Totals before = totals(s);
+    for (int k = 0; k < 300; ++k) solver.step();
+    const Totals after = totals(s);
+    const double momentum_scale = before.mass * 0.5;
+    EXPECT_NEAR(after.mass, before.mass, 1e-14 * before.mass);  // particles split on the way: summed in another order
+    if (bins) {
+      EXPECT_GT(solver.sub_steps(), solver.steps()) << "two bins or more were used";
+    }
+    drift[bins] = std::hypot(after.px - before.px, after.py - before.py) / momentum_scale;
+  }
+  std::printf("momentum drift over 300 steps / (mass x 0.5 m/s): %.2e without bins, %.2e with\n", drift[0], drift[1]);
+  EXPECT_LT(drift[0], 1e-12);
+  EXPECT_LT(drift[1], 1e-2);
+}
+
 // Water at rest in a tank stays at rest: after 1 s (about 12 acoustic crossings of the depth)
 // the mean pressure of the bottom row of fluid is within 5% of rho g (H - dp/2), and the largest
 // speed is below 2% of sqrt(g H). Measured at this resolution: see the printed values.
@@ -153,7 +204,9 @@ TEST(Solver, SameRunOnOneAndTwoThreads) {
     for (int k = 0; k < 60; ++k) solver.step();
     return built.particles;
   };
-  for (const auto& sets : {std::vector<std::string>{"viscosity=1e-3", "artificial_viscosity=0.01"}, every_method}) {
+  const std::vector<std::string> time_bins = {"time_bins=on", "integrator=leapfrog", "shifting=on",
+                                              "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]", "refinement.transition=4"};
+  for (const auto& sets : {std::vector<std::string>{"viscosity=1e-3", "artificial_viscosity=0.01"}, every_method, time_bins}) {
     const ParticleStore one = run(1, sets), two = run(2, sets);
     EXPECT_TRUE(one.x == two.x && one.y == two.y && one.vx == two.vx && one.vy == two.vy && one.rho == two.rho &&
                 one.h == two.h)
