@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -36,6 +37,8 @@ class Services final : public StepServices {
   void shift(double) override {}
   void shift_each(std::span<const double>) override {}
   void change_particles() override {}
+  double own_time_step(std::size_t i) const override { return own ? own(i) : std::numeric_limits<double>::infinity(); }
+  std::function<double(std::size_t)> own;  // the particles' own step limits (none: unlimited)
   // The particles the last search listed (empty: all), which the callbacks evaluate.
   std::vector<std::uint8_t> listed;
   bool evaluates(std::size_t i) const { return listed.empty() || listed[i]; }
@@ -249,6 +252,7 @@ TEST(Scheme, IntervalStagesRunEveryNthStep) {
     void shift(double) override {}
     void shift_each(std::span<const double>) override {}
     void change_particles() override {}
+    double own_time_step(std::size_t) const override { return std::numeric_limits<double>::infinity(); }
   } services;
   Scheme scheme(IntegratorKind::verlet, options);
   scheme.enable_fields(s);
@@ -265,6 +269,7 @@ struct BinnedOscillators {
   std::vector<double> omega;
   double kappa;
   Services services;
+  std::vector<int> evaluations;  // of each particle's forces
   std::size_t steps = 0;
   double t = 0.0;
   BinnedOscillators(std::vector<double> frequencies, std::vector<std::uint8_t> bins, double coupling)
@@ -280,8 +285,10 @@ struct BinnedOscillators {
       if (services.evaluates(i)) store.drho_dt[i] = 0.0;
   }
   void forces() {
+    evaluations.resize(store.size());
     for (std::size_t i = 0; i < store.size(); ++i) {
       if (!services.evaluates(i)) continue;
+      ++evaluations[i];
       double a = -omega[i] * omega[i] * store.x[i];
       for (std::size_t j = 0; j < store.size(); ++j) a += kappa * (store.x[j] - store.x[i]);
       store.ax[i] = a;
@@ -351,6 +358,20 @@ TEST(TimeBins, CoupledBinsConvergeAtSecondOrder) {
                 binned[1][i], binned[2][i], fine[0][i], fine[1][i], fine[2][i]);
     EXPECT_NEAR(std::log2(binned[0][i] / binned[1][i]), 2.0, 0.25) << "particle " << i;
     EXPECT_NEAR(std::log2(binned[1][i] / binned[2][i]), 2.0, 0.25) << "particle " << i;
+  }
+}
+
+// A particle whose own limit falls below its bin's step moves into a finer bin as soon as its step
+// ends: in bin 1 of a coarse step of four sub-steps it is evaluated at sub-steps 2 and 4; asking
+// for a quarter of the coarse step after its first, at 2, 3 and 4, and it ends in bin 2.
+TEST(TimeBins, AParticleThatNeedsAShorterStepIsWokenIntoAFinerBin) {
+  for (const bool limited : {false, true}) {
+    BinnedOscillators o({1.0, 1.0, 1.0}, {0, 1, 2}, 0.0);
+    if (limited) o.services.own = [](std::size_t i) { return i == 1 ? 0.1 / 4 : 1.0; };
+    o.evaluations.assign(3, 0);
+    o.step(0.1);
+    EXPECT_EQ(o.evaluations, (std::vector<int>{1, limited ? 3 : 2, 4}));
+    EXPECT_EQ(o.store.bin[1], limited ? 2 : 1);
   }
 }
 

@@ -519,6 +519,8 @@ StepReport Solver::step(double max_dt) {
   return report;
 }
 
+double Solver::own_time_step(std::size_t i) const { return particle_time_step(store_, i, options_.time_step, options_.eos); }
+
 StepReport Solver::step_in_bins(double max_dt) {
   BinChoice bins;
   profile_.time(StepProfile::time_step, [&] {

@@ -235,6 +235,7 @@ class Solver final : private StepServices {
   void shift(double dt) override;
   void shift_each(std::span<const double> steps) override;
   void change_particles() override;
+  double own_time_step(std::size_t i) const override;
 
   ParticleStore& store_;
   SolverOptions options_;

@@ -12,9 +12,10 @@
 //   the particles whose step ends are searched and evaluated: their rates a^{n+1}, Drho^{n+1},
 //   from the predicted state of all. The others' rates stay as their last evaluation left them.
 // Every particle's steps end together at the coarse step's end, where the particle set may change
-// and the search is of all: the scheme is leapfrog (19) for each particle, second order, with
-// its neighbours' state interpolated at first order in their step (the prediction) between their
-// own evaluations. One bin is exactly leapfrog (19), stage for stage.
+// and the search is of all; a particle whose new rates ask for a shorter step than its bin's is
+// moved into a finer bin there and then (wake). The scheme is leapfrog (19) for each particle,
+// second order, with its neighbours' state interpolated at first order in their step (the
+// prediction) between their own evaluations. One bin is exactly leapfrog (19), stage for stage.
 #include "sph/time/particle_updates.hpp"
 #include "sph/time/scheme.hpp"
 
@@ -95,7 +96,24 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
     }
     profile.time(StepProfile::density, [&] { services.evaluate(PassGroup::density); });
     profile.time(StepProfile::forces, [&] { services.evaluate(PassGroup::forces); });
+    if (!last) profile.time(StepProfile::time_step, [&] { wake(s, bins, ending_, services); });
   }
+}
+
+// A particle whose step has just ended and whose new rates ask for a shorter one moves at once
+// into the finest bin it needs (at most the coarse step's depth), as Saitoh & Makino (2009) wake
+// a particle struck between the bins' settings; a finer bin's steps end wherever its old bin's
+// do, so it stays in step. The neighbour rule waits for the next coarse step.
+void Scheme::wake(ParticleStore& s, const BinChoice& bins, std::span<const std::uint8_t> ended, const StepServices& services) {
+  parallel_for_particles(s.size(), [&](std::size_t i) {
+    if (!ended[i] || s.bin[i] >= bins.depth) return;
+    const double own = services.own_time_step(i);
+    if (own >= particle_step_[i]) return;
+    int k = s.bin[i];
+    while (k < bins.depth && std::ldexp(bins.dt, -k) > own) ++k;
+    s.bin[i] = static_cast<std::uint8_t>(k);
+    particle_step_[i] = std::ldexp(bins.dt, -k);
+  });
 }
 
 }  // namespace sph

@@ -79,6 +79,8 @@ class StepServices {
   // The same for the listed particles of the last search, each over its own step.
   virtual void shift_each(std::span<const double> steps) = 0;
   virtual void change_particles() = 0;
+  // Local time stepping: particle i's own step limit at its present state (time_bins.hpp).
+  virtual double own_time_step(std::size_t i) const = 0;
 };
 
 // What the scene switched on that changes the list of stages.
@@ -138,6 +140,8 @@ class Scheme {
   // The stages that bring the neighbours up to date with the state: [AKDE's pilot], [new h], search.
   void append_search(std::vector<Stage>& stages) const;
   std::vector<Stage> leapfrog_stages() const;  // time/leapfrog.cpp
+  // Time bins: the particles whose step ended move into a finer bin if their limit asks for it.
+  void wake(ParticleStore& store, const BinChoice& bins, std::span<const std::uint8_t> ended, const StepServices& services);
   std::vector<Stage> verlet_stages() const;    // time/verlet.cpp
 
   IntegratorKind kind_;

@@ -7,32 +7,34 @@
 
 namespace sph {
 
-void particle_time_steps(const ParticleStore& s, const TimeStepOptions& o, const TaitEquationOfState& eos,
-                         ParticleSteps& steps) {
-  const std::size_t n = s.size();
-  steps.dt.resize(n);
-  steps.limit.resize(n);
-  const bool has_acceleration = s.enabled(OptionalField::acceleration);
-  parallel_for_particles(n, [&](std::size_t i) {
-    if (!o.adaptive) {
-      steps.dt[i] = o.fixed_dt, steps.limit[i] = TimeStepLimit::fixed;
-      return;
-    }
+double particle_time_step(const ParticleStore& s, std::size_t i, const TimeStepOptions& o, const TaitEquationOfState& eos,
+                          TimeStepLimit* limit) {
+  TimeStepLimit set_by = TimeStepLimit::fixed;
+  double dt = o.fixed_dt;
+  if (o.adaptive) {
     const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
-    double dt = o.cfl * s.h[i] / (eos.sound_speed(s.rho[i]) + speed);
-    TimeStepLimit limit = TimeStepLimit::acoustic;
-    if (has_acceleration && s.kind[i] == ParticleKind::fluid) {
+    dt = o.cfl * s.h[i] / (eos.sound_speed(s.rho[i]) + speed);
+    set_by = TimeStepLimit::acoustic;
+    if (s.enabled(OptionalField::acceleration) && s.kind[i] == ParticleKind::fluid) {
       const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i]);
       const double force = a > 0.0 ? o.cfl * std::sqrt(s.h[i] / a) : dt;
-      if (force < dt) dt = force, limit = TimeStepLimit::force;
+      if (force < dt) dt = force, set_by = TimeStepLimit::force;
     }
     const double nu = o.mu / eos.rho0 + o.artificial_viscosity * eos.c0 * s.h[i] / 8.0;
     if (nu > 0.0) {
       const double viscous = 0.125 * s.h[i] * s.h[i] / nu;
-      if (viscous < dt) dt = viscous, limit = TimeStepLimit::viscous;
+      if (viscous < dt) dt = viscous, set_by = TimeStepLimit::viscous;
     }
-    steps.dt[i] = dt, steps.limit[i] = limit;
-  });
+  }
+  if (limit) *limit = set_by;
+  return dt;
+}
+
+void particle_time_steps(const ParticleStore& s, const TimeStepOptions& o, const TaitEquationOfState& eos,
+                         ParticleSteps& steps) {
+  steps.dt.resize(s.size());
+  steps.limit.resize(s.size());
+  parallel_for_particles(s.size(), [&](std::size_t i) { steps.dt[i] = particle_time_step(s, i, o, eos, &steps.limit[i]); });
 }
 
 namespace {

@@ -24,7 +24,10 @@ struct TimeBinOptions {
   int bins = 4;  // at most this many: steps of dt, dt/2, ... dt/2^(bins-1)
 };
 
-// Each particle's own step from the limits of time_step.hpp, and which limit set it.
+// One particle's own step from the limits of time_step.hpp, and which limit set it.
+double particle_time_step(const ParticleStore& store, std::size_t i, const TimeStepOptions& options,
+                          const TaitEquationOfState& eos, TimeStepLimit* limit = nullptr);
+// Each particle's own step, and which limit set it.
 struct ParticleSteps {
   std::vector<double> dt;
   std::vector<TimeStepLimit> limit;
