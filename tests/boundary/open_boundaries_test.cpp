@@ -135,8 +135,8 @@ TEST(OpenBoundaries, ChannelRunsOnWhatItsInletFeedsIt) {
 }
 
 // The channel's openings with every stability method, the other integrator, the other wall model,
-// summation density and splitting (a zone beside the outlet with merging, and near the outlet's
-// zone, where daughters cross into it): each runs stable, what
+// summation density, splitting (a zone beside the outlet with merging, and near the outlet's
+// zone, where daughters cross into it) and time bins over that refinement: each runs stable, what
 // entered is the inflow's integral to within a column, and the mass balances to round-off.
 class ChannelWith : public ::testing::TestWithParam<std::vector<std::string>> {};
 
@@ -155,6 +155,9 @@ TEST_P(ChannelWith, OpeningsKeepTheirBalance) {
   if (r.summary.isMember("refinement")) {
     EXPECT_GT(r.summary["refinement"]["split_particles"].asUInt64(), 0u);
   }
+  if (r.summary.isMember("time_bins")) {
+    EXPECT_GT(r.summary["time_bins"]["sub_steps"].asUInt64(), r.summary["steps"].asUInt64()) << "two bins or more were used";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -167,7 +170,9 @@ INSTANTIATE_TEST_SUITE_P(
                       std::vector<std::string>{"wall_model=dynamic", "viscous_form=stress"},
                       std::vector<std::string>{"density=summation"},
                       std::vector<std::string>{"refinement.zones=[{rectangle: [0.03, 0, 0.045, 0.01]}]", "refinement.merge=on"},
-                      std::vector<std::string>{"refinement.near=[{opening: outlet, distance: 0.002}]"}));
+                      std::vector<std::string>{"refinement.near=[{opening: outlet, distance: 0.002}]"},
+                      std::vector<std::string>{"time_bins=on", "integrator=leapfrog",
+                                               "refinement.near=[{opening: outlet, distance: 0.002}]", "refinement.transition=4"}));
 
 }  // namespace
 }  // namespace sph

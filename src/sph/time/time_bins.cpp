@@ -46,18 +46,22 @@ std::uint8_t bin_of(double dt, double own, int max_bin) {
   return static_cast<std::uint8_t>(k);
 }
 
-// No particle more than one bin coarser than a neighbour: sweeps that raise a bin to its finest
-// neighbour's less one, until none changes (a bin travels one neighbour a sweep, so depth sweeps
-// at most). Each sweep reads the last one's bins: the same on any thread count.
+// No fluid particle more than one bin coarser than a neighbour, and no boundary particle coarser
+// than its finest fluid neighbour: a dynamic wall holds the fluid off by the density its
+// neighbours' approach gives it, and a wall a step behind them lets them in. Sweeps raise a bin to
+// its finest neighbour's (less one for fluid), until none changes (a bin travels one neighbour a
+// sweep, so depth + 1 sweeps at most). Each sweep reads the last one's bins: the same on any
+// thread count.
 void limit_by_neighbours(ParticleStore& s, const NeighbourList& list, int depth) {
   std::vector<std::uint8_t> raised(s.bin);
-  for (int sweep = 0; sweep < depth; ++sweep) {
+  for (int sweep = 0; sweep <= depth; ++sweep) {
     bool changed = false;
 #pragma omp parallel for reduction(|| : changed) schedule(static) if (s.size() >= min_particles_for_threads)
     for (std::size_t i = 0; i < s.size(); ++i) {
+      const int lag = s.kind[i] == ParticleKind::fluid ? 1 : 0;
       std::uint8_t k = s.bin[i];
       for (const std::uint32_t j : list.of(i))
-        if (s.bin[j] > k + 1) k = static_cast<std::uint8_t>(s.bin[j] - 1);
+        if (s.bin[j] > k + lag) k = static_cast<std::uint8_t>(s.bin[j] - lag);
       raised[i] = k;
       changed = changed || k != s.bin[i];
     }

@@ -2,9 +2,10 @@
 // Local time stepping: particles advance in power-of-two time bins (the hierarchical steps of
 // Gadget, Springel 2005, and SWIFT). A coarse step of dt is 2^depth sub-steps; a particle in bin k
 // steps dt / 2^k, from its own limits (the acoustic, force and viscous limits of time_step.hpp,
-// each with the particle's own h, c, v and a), and no particle is more than one bin coarser than
-// any neighbour (Saitoh & Makino 2009's limiter, at its tightest): a particle that is struck by a
-// fast neighbour sees it coming within its own step. Bins are set at each coarse step, when every
+// each with the particle's own h, c, v and a), and no fluid particle is more than one bin coarser
+// than any neighbour (Saitoh & Makino 2009's limiter, at its tightest): a particle that is struck
+// by a fast neighbour sees it coming within its own step. A wall or outlet particle is no coarser
+// than its finest fluid neighbour. Bins are set at each coarse step, when every
 // particle is at the end of its step.
 
 #include <cstddef>
