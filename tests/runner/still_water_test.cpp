@@ -47,8 +47,8 @@ TEST(StillWater, ARefinedZoneKeepsTheTankAtRest) {
 
 // Time bins on a floor zone whose band (4 spacings) reaches the fine h, so that the fine particles
 // take half the coarse ones' step: the tank stays as still as the same run without bins, within
-// 1.25 times its peak speed and pressure error (measured 1.09, 1.19 and 1.14 times:
-// docs/reports/refinement.md#local-time-stepping; the target, no worse, is not quite met).
+// 1.1 times its peak speed and pressure error (the target is no worse; measured 1.06, 1.04 and
+// 1.00 times at resolution 12: docs/reports/refinement.md#local-time-stepping).
 TEST(StillWater, TimeBinsKeepARefinedTankAtRest) {
   const std::vector<std::string> zone = {"refinement.zones=[{rectangle: [0, 0, 0.2, 0.1]}]", "refinement.transition=4",
                                          "integrator=leapfrog"};
@@ -58,9 +58,9 @@ TEST(StillWater, TimeBinsKeepARefinedTankAtRest) {
   Json::Value summary;
   const StillWater with = at_rest(binned, &summary);
   EXPECT_GT(summary["time_bins"]["sub_steps"].asUInt64(), summary["steps"].asUInt64()) << "two bins or more were used";
-  EXPECT_LE(with.peak_speed, 1.25 * without.peak_speed);
-  EXPECT_LE(with.pressure_error_at_end, 1.25 * without.pressure_error_at_end);
-  EXPECT_LE(with.largest_pressure_error, 1.25 * without.largest_pressure_error);
+  EXPECT_LE(with.peak_speed, 1.1 * without.peak_speed);
+  EXPECT_LE(with.pressure_error_at_end, 1.1 * without.pressure_error_at_end);
+  EXPECT_LE(with.largest_pressure_error, 1.1 * without.largest_pressure_error);
 }
 
 }  // namespace
