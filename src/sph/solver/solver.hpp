@@ -180,7 +180,8 @@ class Solver final : private StepServices {
   // Steps so far; with time bins, coarse steps, and sub_steps() counts their sub-steps.
   std::size_t steps() const { return steps_; }
   std::size_t sub_steps() const { return sub_steps_; }
-  // The particles' pair-pass evaluations so far (a particle in bin k is evaluated 2^k times a step).
+  // The particles' pair-pass evaluations so far, from the bins each coarse step set (a particle in
+  // bin k is evaluated 2^k times a step; one woken into a finer bin mid-step, more).
   std::size_t particle_evaluations() const { return particle_evaluations_; }
   // Particles split and groups merged so far.
   std::size_t split_count() const { return split_count_; }
