@@ -43,7 +43,6 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
     if (!started_) start_half_steps(s, smoothing_length);
     started_ = true;
     particle_step_.resize(s.size());
-    starting_.resize(s.size());
     ending_.resize(s.size());
     parallel_for_particles(s.size(), [&](std::size_t i) { particle_step_[i] = std::ldexp(bins.dt, -s.bin[i]); });
   });
@@ -51,8 +50,7 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
     const bool last = sub + 1 == sub_steps;
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
-        starting_[i] = sub % period(i) == 0;
-        if (!starting_[i]) return;
+        if (sub % period(i) != 0) return;  // not starting a step
         const double tau = particle_step_[i], tau_bar = 0.5 * (s.dt_previous[i] + tau);
         s.dt_previous[i] = tau;
         if (density) {

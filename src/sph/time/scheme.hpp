@@ -151,9 +151,9 @@ class Scheme {
   // half-step state has been started from the initial one.
   double previous_dt_ = 0.0;
   bool started_ = false;
-  // Local time stepping's sub-step scratch: each particle's step and whether it starts or ends one.
+  // Local time stepping's sub-step scratch: each particle's step, and whether it ends one.
   std::vector<double> particle_step_;
-  std::vector<std::uint8_t> starting_, ending_;
+  std::vector<std::uint8_t> ending_;
 };
 
 }  // namespace sph

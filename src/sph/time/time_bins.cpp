@@ -49,12 +49,12 @@ std::uint8_t bin_of(double dt, double own, int max_bin) {
 // No fluid particle more than one bin coarser than a neighbour, and no boundary particle coarser
 // than its finest fluid neighbour: a dynamic wall holds the fluid off by the density its
 // neighbours' approach gives it, and a wall a step behind them lets them in. Sweeps raise a bin to
-// its finest neighbour's (less one for fluid), until none changes (a bin travels one neighbour a
-// sweep, so depth + 1 sweeps at most). Each sweep reads the last one's bins: the same on any
-// thread count.
+// its finest neighbour's (less one for fluid), until none changes: a bin travels one neighbour a
+// sweep and falls by one at each fluid particle, and a wall's list holds only fluid, so 2 depth + 1
+// sweeps at most. Each sweep reads the last one's bins: the same on any thread count.
 void limit_by_neighbours(ParticleStore& s, const NeighbourList& list, int depth) {
   std::vector<std::uint8_t> raised(s.bin);
-  for (int sweep = 0; sweep <= depth; ++sweep) {
+  for (int sweep = 0; sweep <= 2 * depth; ++sweep) {
     bool changed = false;
 #pragma omp parallel for reduction(|| : changed) schedule(static) if (s.size() >= min_particles_for_threads)
     for (std::size_t i = 0; i < s.size(); ++i) {
