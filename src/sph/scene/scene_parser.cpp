@@ -964,7 +964,6 @@ void check_fixed_time_step(const SceneSection& top, const Scene& scene) {
   top.fail("dt", text);
 }
 
-// The methods that work on the integrated density need it: density: continuity.
 // What time bins step (time/binned_leapfrog.cpp): the leapfrog, an integrated density, an h that
 // no pass sets from the state of every particle.
 void check_time_bins(const SceneSection& top, const Scene& scene) {
@@ -981,6 +980,7 @@ void check_time_bins(const SceneSection& top, const Scene& scene) {
                           "every particle's h at each search, also of particles between their steps");
 }
 
+// The methods that work on the integrated density need it: density: continuity.
 void check_methods_need_continuity(const SceneSection& top, const Scene& scene) {
   const SolverOptions& o = scene.solver;
   if (o.density == DensityForm::continuity) return;
