@@ -54,12 +54,11 @@ Totals totals(const ParticleStore& s) {
   return t;
 }
 
-// A free blob of fluid (no walls, no gravity) with random velocities: every pair force of (16),
-// the artificial viscosity included, is antisymmetric, so total momentum is conserved to
-// round-off; mass is carried by the particles and exactly conserved.
-TEST(Solver, ConservesMassAndMomentumToRoundOff) {
+// A free blob of fluid (no walls, no gravity, 0.3 x 0.2 m at dp = 0.01) with random velocities,
+// its particles moved off the lattice, so that the pair sums do not cancel by symmetry.
+BuiltScene random_blob(const std::vector<std::string>& sets = {}) {
   const double dp = 0.01;
-  std::string yaml = R"(
+  Scene scene = parse_scene(R"(
 dp: 0.01
 kernel: cubic
 c0: 20
@@ -69,8 +68,7 @@ gravity: [0, 0]
 fluid:
   - rectangle: [0, 0, 0.3, 0.2]
     pressure: zero
-)";
-  Scene scene = parse_scene(yaml, "blob");
+)", "blob", sets);
   BuiltScene built = build_scene(scene);
   ParticleStore& s = built.particles;
   std::mt19937 rng(1);
@@ -78,8 +76,17 @@ fluid:
   for (std::size_t i = 0; i < s.size(); ++i) {
     s.vx[i] = u(rng);
     s.vy[i] = u(rng);
-    s.x[i] += 0.1 * dp * u(rng);  // off the lattice, so the pair sums do not cancel by symmetry
+    s.x[i] += 0.1 * dp * u(rng);
   }
+  return built;
+}
+
+// The random blob: every pair force of (16), the artificial viscosity included, is antisymmetric,
+// so total momentum is conserved to round-off; mass is carried by the particles and exactly
+// conserved.
+TEST(Solver, ConservesMassAndMomentumToRoundOff) {
+  BuiltScene built = random_blob();
+  ParticleStore& s = built.particles;
   const Totals before = totals(s);
   Solver solver(s, built.solver);
   for (int k = 0; k < 500; ++k) solver.step();
@@ -96,32 +103,13 @@ fluid:
 // The drift is printed (docs/reports/refinement.md#local-time-stepping) and held below 1 % of the
 // momentum scale.
 TEST(Solver, TimeBinsConserveMassAndDriftInMomentum) {
-  const double dp = 0.01;
   double drift[2] = {0.0, 0.0};
   for (const bool bins : {false, true}) {
     std::vector<std::string> sets = {"integrator=leapfrog", "refinement.zones=[{rectangle: [0, 0, 0.15, 0.2]}]",
                                      "refinement.transition=4"};
     if (bins) sets.push_back("time_bins=on");
-    Scene scene = parse_scene(R"(
-dp: 0.01
-kernel: cubic
-c0: 20
-viscosity: 1.0e-2
-artificial_viscosity: 0.1
-gravity: [0, 0]
-fluid:
-  - rectangle: [0, 0, 0.3, 0.2]
-    pressure: zero
-)", "blob", sets);
-    BuiltScene built = build_scene(scene);
+    BuiltScene built = random_blob(sets);
     ParticleStore& s = built.particles;
-    std::mt19937 rng(1);
-    std::normal_distribution<double> u(0.0, 0.5);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      s.vx[i] = u(rng);
-      s.vy[i] = u(rng);
-      s.x[i] += 0.1 * dp * u(rng);
-    }
     Solver solver(s, built.solver);  // splits the zone: the totals are of the refined blob
     const Totals before = totals(s);
     for (int k = 0; k < 300; ++k) solver.step();
