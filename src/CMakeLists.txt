@@ -44,6 +44,7 @@ add_library(sph2d
   sph/runner/report.cpp
   sph/runner/split_error_map.cpp
   sph/runner/study.cpp
+  sph/runner/converged_reference.cpp
   sph/runner/diagnostics_plot.cpp
   sph/runner/probe_series.cpp
   sph/runner/picture_series.cpp

@@ -25,7 +25,7 @@ sph_test(boundary_test boundary/walls_test.cpp boundary/open_boundaries_test.cpp
 sph_test(scene_test scene/scene_test.cpp)
 target_compile_definitions(scene_test PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # reads docs/guide/scenes.md
 sph_test(diagnostics_test diagnostics/dam_break_test.cpp diagnostics/stability_test.cpp diagnostics/gas_breakthrough_test.cpp diagnostics/probes_test.cpp)
-sph_test(runner_test runner/smoke_test.cpp runner/study_test.cpp runner/tank_drain_test.cpp runner/checkpoint_test.cpp runner/thread_governor_test.cpp runner/still_water_test.cpp)
+sph_test(runner_test runner/smoke_test.cpp runner/study_test.cpp runner/tank_drain_test.cpp runner/checkpoint_test.cpp runner/thread_governor_test.cpp runner/still_water_test.cpp runner/convergence_test.cpp runner/elliptical_drop_test.cpp)
 target_compile_definitions(runner_test PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # reads docs/examples/
 
 # The real binary on hostile input: exit codes, messages, signals (tests/app/cli_test.sh).

@@ -10,7 +10,7 @@
 //   sph init SCENE > my_case.yaml
 //   sph compare RUN_DIR... [--picture pressure_t0.400.png --out side_by_side.png]
 //   sph split-error --kernel K [--out DIR]
-//   sph study SCENE --sweep key=v1,v2 [--sweep ...] [--set key=value ...] [--out DIR]
+//   sph study SCENE --sweep key=v1,v2 [--sweep ...] [--set key=value ...] [--error PATH ...] [--repeats K] [--out DIR]
 //   sph study STUDY.yaml                (docs/studies/: a study described in a file)
 
 #include <CLI/CLI.hpp>
@@ -216,6 +216,9 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--threads", flags.threads, "OpenMP threads (default: all cores)")->check(thread_count);
   study_cmd->add_option("--curve-over", study_curve_over, "the axis each curve of the plot runs over (default: resolution)");
   study_cmd->add_option("--error", study_errors, "a validation number to plot (dotted path; repeatable)");
+  int study_repeats = 1;
+  study_cmd->add_option("--repeats", study_repeats, "runs of each point, timed as their median (default: the file's, else 1)")
+      ->check(CLI::Range(1, sph::max_study_repeats));
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -283,6 +286,7 @@ int main(int argc, char** argv) {
       for (const std::string& sweep : study_sweeps) study.axes.push_back(sph::parse_sweep(sweep));
       study.sets.insert(study.sets.end(), sets.begin(), sets.end());
       if (!study_errors.empty()) study.errors = study_errors;
+      if (study_cmd->count("--repeats") > 0) study.repeats = study_repeats;
       if (!out.empty()) study.out = out;
       if (flags.threads > 0) omp_set_num_threads(flags.threads);
       std::signal(SIGINT, request_stop);

@@ -2,8 +2,9 @@
 // study, the table and the plot's data, a second call that runs nothing, and a study file.
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -40,13 +41,21 @@ TEST(Study, SweepsTabulatesSkipsFinishedRunsAndGoesOnPastAFailure) {
   EXPECT_NE(table[0].find("stability.max_clumped_fraction"), std::string::npos);
   EXPECT_EQ(table[1].rfind("kernel-cubic_resolution-6,cubic,6,72,", 0), 0u) << table[1];  // 6 x 12 fluid
   EXPECT_NE(table[5].find("nonsense"), std::string::npos);
-  // Two curves (cubic, wendland) of two points each in the plot's data.
-  std::ifstream data(dir / "error_vs_runtime.dat");
-  std::stringstream text;
-  text << data.rdbuf();
-  EXPECT_NE(text.str().find("wall_seconds\tcubic\tcubic\n"), std::string::npos);  // a column each for the two errors
-  EXPECT_NE(text.str().find("wall_seconds\twendland\twendland\n"), std::string::npos);
+  // Two curves (cubic, wendland) of two points each in the plot's data: the time's median and
+  // range, and a column for each of the five errors (the experiment's two, the finest run's three),
+  // headed by the curve's name and its observed order.
+  std::vector<std::string> headers;
+  for (const std::string& line : lines_of(dir / "error_vs_runtime.dat"))
+    if (line.rfind("wall_seconds\twall_seconds_min\twall_seconds_max\t", 0) == 0) headers.push_back(line);
+  ASSERT_EQ(headers.size(), 2u);
+  EXPECT_EQ(std::count(headers[0].begin(), headers[0].end(), '\t'), 7);
+  EXPECT_NE(headers[0].find("\tcubic (p = "), std::string::npos) << headers[0];
+  EXPECT_NE(headers[1].find("\twendland (p = "), std::string::npos) << headers[1];
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "error_vs_runtime.gp"));
+  // The finest run of each kernel is the other's reference: its own difference is zero.
+  const std::vector<std::string> orders = lines_of(dir / "observed_orders.csv");
+  ASSERT_EQ(orders.size(), 11u);  // header + 2 configurations x 5 errors
+  EXPECT_EQ(orders[3].rfind("cubic,converged.front_rms,", 0), 0u) << orders[3];
 
   const auto written = std::filesystem::last_write_time(dir / "kernel-cubic_resolution-6" / "summary.json");
   const StudyOutcome second = run_study(study, nullptr, false);
@@ -63,6 +72,52 @@ TEST(Study, SweepsTabulatesSkipsFinishedRunsAndGoesOnPastAFailure) {
   EXPECT_EQ(run_study(study, nullptr, false).ran, 1u);
   EXPECT_EQ(run_study(study, nullptr, false).skipped, 1u);
   std::filesystem::remove_all(dir);
+}
+
+// Each run made `repeats` times, each in its own folder: the table's time is their median, with
+// their range, and the answers are the first's (the same in every repeat).
+TEST(Study, RepeatsEachRunAndTabulatesTheMedianTimeAndItsRange) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sph2d_study_repeats";
+  fs::remove_all(dir);
+  Study study;
+  study.scene = "dam_break";
+  study.sets = {"end_time=0.02", "vtk=off", "resolution=6"};
+  study.axes = {parse_sweep("kernel=wendland")};
+  study.out = dir;
+  study.repeats = 3;
+  EXPECT_EQ(run_study(study, nullptr, false).ran, 3u);
+  std::vector<double> walls;
+  for (const char* folder : {"kernel-wendland", "kernel-wendland.repeat-2", "kernel-wendland.repeat-3"}) {
+    std::ifstream in(dir / folder / "summary.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string key = "\"wall_seconds\" : ";
+    const auto at = text.str().find(key);
+    ASSERT_NE(at, std::string::npos) << folder;
+    walls.push_back(std::stod(text.str().substr(at + key.size())));
+  }
+  std::sort(walls.begin(), walls.end());
+  const std::vector<std::string> table = lines_of(dir / "study.csv");
+  ASSERT_EQ(table.size(), 2u);
+  std::vector<std::string> header, row;
+  for (const auto& [line, fields] : {std::pair{table[0], &header}, std::pair{table[1], &row}}) {
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');) fields->push_back(field);
+  }
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? std::string() : row.at(static_cast<std::size_t>(it - header.begin()));
+  };
+  EXPECT_EQ(column("repeats"), "3");
+  EXPECT_DOUBLE_EQ(std::stod(column("wall_seconds")), walls[1]);
+  EXPECT_DOUBLE_EQ(std::stod(column("wall_seconds_min")), walls[0]);
+  EXPECT_DOUBLE_EQ(std::stod(column("wall_seconds_max")), walls[2]);
+  EXPECT_GT(std::stod(column("cpu_seconds")), 0.0);
+  const StudyOutcome again = run_study(study, nullptr, false);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.skipped, 3u);
+  fs::remove_all(dir);
 }
 
 TEST(Study, SweepValuesKeepBracketsWhole) {
@@ -87,6 +142,10 @@ TEST(Study, FileNamesScenePresetsAndNamedConfigurations) {
   EXPECT_EQ(study.axes[0].values[1].second, (std::vector<std::string>{"smoothing_length=akde", "shifting=on"}));
   EXPECT_EQ(study.axes[1].values[1].second, (std::vector<std::string>{"resolution=8"}));
   std::ofstream(file) << "scene: dam_break\nsweeps: {}\n";
+  EXPECT_THROW(read_study_file(file), SceneError);
+  std::ofstream(file) << "scene: dam_break\nrepeats: 3\n";
+  EXPECT_EQ(read_study_file(file).repeats, 3);
+  std::ofstream(file) << "scene: dam_break\nrepeats: 0\n";
   EXPECT_THROW(read_study_file(file), SceneError);
   std::filesystem::remove(file);
 }
@@ -165,7 +224,7 @@ TEST(Study, NamesAreCheckedAndLabelsReachThePlotOnlyAsData) {
   study.axes = {StudyAxis{"method", {{odd, {"kernel=cubic"}}}}};
   study.curve_over = "";
   ASSERT_EQ(run_study(study, nullptr, false).ran, 1u);
-  EXPECT_EQ(lines_of(dir / "error_vs_runtime.dat").front(), "wall_seconds\t" + odd);
+  EXPECT_EQ(lines_of(dir / "error_vs_runtime.dat").front(), "wall_seconds\twall_seconds_min\twall_seconds_max\t" + odd);
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     EXPECT_TRUE(fs::is_regular_file(dir / "error_vs_runtime.png"));
   }

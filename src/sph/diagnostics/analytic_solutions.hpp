@@ -60,4 +60,35 @@ struct CouetteStartup {
   }
 };
 
+// An inviscid drop, at t = 0 a circle of radius R with the velocity (-A0 x, A0 y) about its centre
+// (Monaghan 1994, J. Comput. Phys. 110): it stays an ellipse with semi-axes a (along x) and b = R^2/a
+// (its area is kept), in the linear flow u = (f x, -f y), f = a'/a. With the pressure
+// p0 (1 - x^2/a^2 - y^2/b^2), zero on the surface, Euler's equation along each axis gives
+// f' + f^2 = 2 p0/(rho a^2) and -f' + f^2 = 2 p0/(rho b^2); p0 eliminated,
+//   f' = f^2 (b^2 - a^2) / (a^2 + b^2),  a' = f a,  a(0) = R, f(0) = -A0,
+// integrated here by the classical Runge-Kutta method in steps of at most 1e-3 / A0 (its error
+// ~ 1e-12). At t = 0, p0 = rho A0^2 R^2 / 2.
+struct EllipticalDrop {
+  double A0;
+  // a/R and b/R at time t >= 0.
+  std::array<double, 2> semi_axes(double t) const {
+    const auto rate = [](double a, double f) {
+      const double b = 1.0 / a;
+      return std::array<double, 2>{f * a, f * f * (b * b - a * a) / (a * a + b * b)};
+    };
+    const int steps = static_cast<int>(std::ceil(std::abs(A0) * t / 1e-3)) + 1;
+    const double h = t / steps;
+    double a = 1.0, f = -A0;
+    for (int k = 0; k < steps; ++k) {
+      const auto k1 = rate(a, f);
+      const auto k2 = rate(a + 0.5 * h * k1[0], f + 0.5 * h * k1[1]);
+      const auto k3 = rate(a + 0.5 * h * k2[0], f + 0.5 * h * k2[1]);
+      const auto k4 = rate(a + h * k3[0], f + h * k3[1]);
+      a += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]);
+      f += h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]);
+    }
+    return {a, 1.0 / a};
+  }
+};
+
 }  // namespace sph

@@ -7,7 +7,7 @@ namespace sph::io {
 namespace {
 
 constexpr std::string_view magic = "sph2d checkpoint\n";
-constexpr std::uint32_t format_version = 5;
+constexpr std::uint32_t format_version = 6;
 
 // FNV-1a, 64 bits: enough to tell a damaged file from a whole one.
 std::uint64_t checksum(std::string_view bytes) {

@@ -1,6 +1,7 @@
 #include "sph/runner/analysis_probe.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <span>
@@ -232,6 +233,50 @@ class ChannelStartupProbe final : public AnalysisProbe {
   std::string reference_;
 };
 
+// The drop's semi-axes against Monaghan's ellipse. Each is measured by the fluid's second moment
+// about its centre of mass, relative to the initial lattice's: the exact flow is a linear map
+// (x, y) -> (a x, b y) / R, under which sum m y^2 grows exactly as b^2, so a lattice that moved
+// with it would measure no error at any resolution (a boundary particle's extent would).
+class EllipticalDropProbe final : public AnalysisProbe {
+ public:
+  EllipticalDropProbe(const Scene& scene, const EllipticalDropAnalysis& a)
+      : exact_{a.A0}, initial_(moments(build_scene(scene).particles)) {}
+  std::vector<std::string> columns() const override {
+    return {"semi_major_axis", "semi_major_axis_exact", "semi_major_axis_error", "semi_minor_axis_error"};
+  }
+  std::vector<double> measure(const ParticleStore& s, double t) const override {
+    const auto [xx, yy] = moments(s);
+    const double a = std::sqrt(xx / initial_[0]), b = std::sqrt(yy / initial_[1]);
+    const auto [a_exact, b_exact] = exact_.semi_axes(t);
+    return {b, b_exact, b / b_exact - 1.0, a / a_exact - 1.0};
+  }
+  Json::Value summarise(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
+                        io::OutputDirectory*) const override {
+    Json::Value v;
+    v["reference"] = "elliptical drop, Monaghan (1994): semi-axes from the ODE f' = f^2 (b^2 - a^2)/(a^2 + b^2), a' = f a";
+    v["units"] = "semi-axes over the initial radius; errors relative to the exact semi-axis";
+    v["semi_major_axis_error"] = error_history(times, values, 2);
+    v["semi_minor_axis_error"] = error_history(times, values, 3);
+    return v;
+  }
+
+ private:
+  // sum m (x - x_c)^2 and sum m (y - y_c)^2 over the fluid, about its centre of mass.
+  static std::array<double, 2> moments(const ParticleStore& s) {
+    double m = 0.0, mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.kind[i] == ParticleKind::fluid) m += s.m[i], mx += s.m[i] * s.x[i], my += s.m[i] * s.y[i];
+    const double xc = mx / m, yc = my / m;
+    double xx = 0.0, yy = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.kind[i] == ParticleKind::fluid)
+        xx += s.m[i] * (s.x[i] - xc) * (s.x[i] - xc), yy += s.m[i] * (s.y[i] - yc) * (s.y[i] - yc);
+    return {xx, yy};
+  }
+  EllipticalDrop exact_;
+  std::array<double, 2> initial_;
+};
+
 // The outflow rate against rho0 V times the drain's section, and the moment the gas breaks
 // through to the intake (gas_breakthrough.hpp), with the liquid left then. Whether the fluid
 // follows the drain: an outflow layer's fill, or the fluid's pressure at an outlet zone's face.
@@ -408,6 +453,7 @@ std::unique_ptr<AnalysisProbe> make_analysis_probe(const Scene& scene) {
         if constexpr (std::is_same_v<A, CouetteAnalysis>)
           return std::make_unique<ChannelStartupProbe<CouetteStartup>>(
               CouetteStartup{a.y0, a.y1 - a.y0, a.U, nu()}, "plane Couette start-up, series solution; error RMS / wall speed");
+        if constexpr (std::is_same_v<A, EllipticalDropAnalysis>) return std::make_unique<EllipticalDropProbe>(scene, a);
         if constexpr (std::is_same_v<A, TankDrainAnalysis>) return std::make_unique<TankDrainProbe>(scene, a);
         return nullptr;
       },

@@ -1,6 +1,7 @@
 #include "sph/runner/run.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -88,22 +89,33 @@ class OutputSchedule {
   std::size_t next_picture_ = 0;
 };
 
-// The wall time a run has taken over its sessions (a resumed run continues it), and the share
-// spent writing output (rows, frames, pictures, checkpoints).
+// The process's CPU time, every thread's, user and system [s].
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// The wall and CPU time a run has taken over its sessions (a resumed run continues them), and the
+// share spent writing output (rows, frames, pictures, checkpoints).
 struct RunClock {
   Clock::time_point session_start = Clock::now();
-  double earlier_seconds = 0.0;  // before this session
+  double session_cpu_start = process_cpu_seconds();
+  double earlier_seconds = 0.0, earlier_cpu_seconds = 0.0;  // before this session
   double output_seconds = 0.0;
   double seconds() const { return earlier_seconds + std::chrono::duration<double>(Clock::now() - session_start).count(); }
+  double cpu_seconds() const { return earlier_cpu_seconds + process_cpu_seconds() - session_cpu_start; }
   // The solver's time per part of the step goes with it.
   void persist(io::Archive& a, StepProfile& profile) {
     a.section("timing");
-    double total = a.loading() ? 0.0 : seconds();
-    a(total, profile.seconds, output_seconds);
+    double total = a.loading() ? 0.0 : seconds(), cpu = a.loading() ? 0.0 : cpu_seconds();
+    a(total, cpu, profile.seconds, output_seconds);
     if (!a.loading()) return;
-    if (!(total >= 0.0 && std::isfinite(total) && output_seconds >= 0.0 && std::isfinite(output_seconds)))
-      a.refuse("a wall time of " + std::to_string(total) + " s");
+    const auto valid = [](double t) { return t >= 0.0 && std::isfinite(t); };
+    if (!(valid(total) && valid(cpu) && valid(output_seconds))) a.refuse("a wall time of " + std::to_string(total) + " s");
     earlier_seconds = total;
+    earlier_cpu_seconds = cpu;
   }
   // Adds the time `work` takes to the output's.
   template <class Work>
@@ -173,6 +185,7 @@ void summarise_run(const Scene& scene, const Solver& solver, const ParticleStore
   s["sim_time"] = solver.time();
   s["end_time"] = scene.end_time;
   s["wall_seconds"] = wall_seconds;
+  s["cpu_seconds"] = clock.cpu_seconds();
   s["threads"] = threads;
   if (governor.steps_on_one() > 0 && threads > 1) {  // the governor ran some steps on one thread
     s["steps_on_one_thread"] = static_cast<Json::UInt64>(governor.steps_on_one());

@@ -4,16 +4,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "sph/io/file_output.hpp"
 #include "sph/io/gnuplot.hpp"
 #include "sph/io/names.hpp"
 #include "sph/io/output_directory.hpp"
+#include "sph/runner/converged_reference.hpp"
+#include "sph/runner/observed_order.hpp"
 #include "sph/runner/output_folder.hpp"
 #include "sph/runner/report.hpp"
 #include "sph/runner/run.hpp"
@@ -101,8 +105,8 @@ std::string read_kept(const std::filesystem::path& file) {
 
 // The study's own files in its folder (its runs' folders beside them are theirs).
 bool is_study_output(std::string_view name) {
-  return name == "study.csv" || name == "error_vs_runtime.dat" || name == "error_vs_runtime_unstable.dat" ||
-         name == "error_vs_runtime.gp" || name == "error_vs_runtime.png";
+  return name == "study.csv" || name == "observed_orders.csv" || name == "error_vs_runtime.dat" ||
+         name == "error_vs_runtime_unstable.dat" || name == "error_vs_runtime.gp" || name == "error_vs_runtime.png";
 }
 
 // Every name a study takes from its file or the command line, by the one rule for names.
@@ -155,10 +159,16 @@ const Json::Value* find_path(const Json::Value& root, const std::string& dotted)
   return v;
 }
 
-// The errors a study plots when it names none: the dam break's front RMS after the best delay and
-// without it; an analytic benchmark's final error norms.
+// The errors a study plots when it names none: the dam break's front RMS against the experiment
+// after the best delay and without it, and its front, height and far-wall pressure against the
+// finest run; an analytic benchmark's final error norms.
 std::vector<std::string> default_errors(const Json::Value& validation) {
-  if (validation.isMember("front_vs_T_best_delay")) return {"front_vs_T_best_delay.rms", "front_vs_T.rms"};
+  if (validation.isMember("front_vs_T_best_delay")) {
+    std::vector<std::string> errors{"front_vs_T_best_delay.rms", "front_vs_T.rms"};
+    for (const char* name : {"front_rms", "height_rms", "far_wall_pressure_rms"})
+      if (validation["converged"].isMember(name)) errors.push_back(std::string("converged.") + name);
+    return errors;
+  }
   std::vector<std::string> errors;
   for (const std::string& name : validation.getMemberNames())
     if (validation[name].isObject() && validation[name].isMember("final")) errors.push_back(name + ".final");
@@ -167,14 +177,65 @@ std::vector<std::string> default_errors(const Json::Value& validation) {
 
 struct RunRecord {
   StudyPoint point;
-  Json::Value summary;  // null when the run failed before it wrote one
+  Json::Value summary;  // the first repeat's; null when the run failed before it wrote one
   std::string failure;
+  std::vector<double> wall, cpu;  // [s], a value per finished repeat
+
+  // The median and the range of `values` (finished repeats); NaN without one.
+  static std::array<double, 3> spread(std::vector<double> values) {
+    if (values.empty()) return {std::nan(""), std::nan(""), std::nan("")};
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return {0.5 * (values[(n - 1) / 2] + values[n / 2]), values.front(), values.back()};
+  }
+  double dp() const { return summary.isNull() ? 0.0 : summary["dp"].asDouble(); }
 };
+
+// The configurations: the labels of every axis but the curve's, in the order they first appear;
+// each the records of its curve, in the curve axis' order.
+struct Configurations {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<RunRecord*>> curves;
+};
+Configurations configurations(const Study& study, std::vector<RunRecord>& records) {
+  const auto curve_axis = std::find_if(study.axes.begin(), study.axes.end(), [&](const StudyAxis& a) { return a.name == study.curve_over; });
+  const std::size_t curve_index = static_cast<std::size_t>(curve_axis - study.axes.begin());
+  Configurations c;
+  for (RunRecord& r : records) {
+    std::string name;
+    for (std::size_t k = 0; k < r.point.labels.size(); ++k)
+      if (k != curve_index) name += (name.empty() ? "" : " ") + r.point.labels[k];
+    if (name.empty()) name = "runs";
+    if (!c.curves.count(name)) c.names.push_back(name);
+    c.curves[name].push_back(&r);
+  }
+  return c;
+}
+
+// Each dam-break configuration's runs against its finest (validation.converged); none without a
+// curve axis, whose runs are not one configuration's resolutions.
+void add_converged_errors(const Study& study, const std::filesystem::path& out, std::vector<RunRecord>& records) {
+  if (study.curve_over.empty()) return;
+  Configurations c = configurations(study, records);
+  for (const std::string& name : c.names) {
+    std::vector<ResolvedRun> runs;
+    std::vector<RunRecord*> with_summary;
+    for (RunRecord* r : c.curves[name])
+      if (!r->summary.isNull() && r->summary["validation"].isMember("front_vs_T")) {
+        runs.push_back({out / r->point.folder, r->dp()});
+        with_summary.push_back(r);
+      }
+    const std::vector<Json::Value> errors = converged_dam_break_errors(runs);
+    for (std::size_t k = 0; k < errors.size(); ++k)
+      if (!errors[k].isNull()) with_summary[k]->summary["validation"]["converged"] = errors[k];
+  }
+}
 
 void write_table(io::OutputDirectory& out, const Study& study, const std::vector<RunRecord>& records) {
   std::vector<std::string> columns{"run"};
   for (const StudyAxis& a : study.axes) columns.push_back(a.name);
-  const std::vector<std::string> fixed{"fluid_particles", "wall_particles", "steps", "sim_time", "wall_seconds",
+  const std::vector<std::string> fixed{"fluid_particles", "wall_particles", "steps", "sim_time", "repeats", "wall_seconds",
+                                       "wall_seconds_min", "wall_seconds_max", "cpu_seconds", "cpu_seconds_min", "cpu_seconds_max",
                                        "particle_steps_per_second", "threads", "stable", "instability", "diagnosis"};
   columns.insert(columns.end(), fixed.begin(), fixed.end());
   std::vector<std::map<std::string, std::string>> rows;
@@ -187,9 +248,18 @@ void write_table(io::OutputDirectory& out, const Study& study, const std::vector
     }
     if (!r.summary.isNull()) {
       std::vector<std::pair<std::string, std::string>> values;
-      for (const char* key : {"fluid_particles", "wall_particles", "steps", "sim_time", "wall_seconds",
-                              "particle_steps_per_second", "threads", "stable"})
+      for (const char* key : {"fluid_particles", "wall_particles", "steps", "sim_time", "threads", "stable"})
         flatten(r.summary[key], key, values);
+      // The cost: the repeats' median and range; the speed at the median.
+      const auto wall = RunRecord::spread(r.wall), cpu = RunRecord::spread(r.cpu);
+      row["repeats"] = std::to_string(r.wall.size());
+      for (const auto& [name, spread] : {std::pair{"wall_seconds", wall}, std::pair{"cpu_seconds", cpu}}) {
+        row[name] = io::format_double(spread[0]);
+        row[std::string(name) + "_min"] = io::format_double(spread[1]);
+        row[std::string(name) + "_max"] = io::format_double(spread[2]);
+      }
+      row["particle_steps_per_second"] =
+          io::format_double(r.summary["particle_steps_per_second"].asDouble() * r.summary["wall_seconds"].asDouble() / wall[0]);
       row["instability"] = r.summary["instability"]["text"].asString();
       row["diagnosis"] = r.summary["diagnosis"].asString();
       flatten(r.summary["validation"], "validation", values);
@@ -214,77 +284,98 @@ void write_table(io::OutputDirectory& out, const Study& study, const std::vector
   io::write_file_atomic(out.file("study.csv"), text);
 }
 
-// error_vs_runtime.dat (a block per configuration, over the curve axis, headed by the
-// configuration's name as data), .gp, and the PNG when gnuplot is there.
-bool write_plot(io::OutputDirectory& out, const Study& study, const std::vector<RunRecord>& records) {
+// error_vs_runtime.dat (a block per configuration, over the curve axis: the median wall seconds
+// and their range, then each error's absolute value; headed by the configuration's name and its
+// observed order, as data), .gp, the PNG when gnuplot is there; and observed_orders.csv. The
+// order is fitted over a curve's stable runs (an unstable run's error says nothing of the order).
+bool write_plot(io::OutputDirectory& out, const Study& study, std::vector<RunRecord>& records) {
   std::vector<std::string> errors = study.errors;
   for (const RunRecord& r : records)
     if (errors.empty() && r.summary.isMember("validation")) errors = default_errors(r.summary["validation"]);
   if (errors.empty()) return false;
-  const auto curve_axis = std::find_if(study.axes.begin(), study.axes.end(), [&](const StudyAxis& a) { return a.name == study.curve_over; });
-  const std::size_t curve_index = static_cast<std::size_t>(curve_axis - study.axes.begin());
-  // Configurations: the labels of every other axis, in the order they first appear.
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<const RunRecord*>> curves;
-  for (const RunRecord& r : records) {
-    std::string name;
-    for (std::size_t k = 0; k < r.point.labels.size(); ++k)
-      if (k != curve_index) name += (name.empty() ? "" : " ") + r.point.labels[k];
-    if (name.empty()) name = "runs";
-    if (!curves.count(name)) names.push_back(name);
-    curves[name].push_back(&r);
-  }
-  // Tab-separated: a name holds no tab (io/names.hpp), and may hold commas.
-  auto point = [&](const RunRecord& r, std::string& line) {
-    if (r.summary.isNull()) return false;
-    line = io::format_double(r.summary["wall_seconds"].asDouble());
-    bool any = false;
-    for (const std::string& e : errors) {
-      const Json::Value* v = find_path(r.summary["validation"], e);
-      const bool ok = v && v->isNumeric() && v->asDouble() > 0.0;
-      line.append("\t").append(ok ? io::format_double(v->asDouble()) : std::string("NaN"));
-      any = any || ok;
-    }
-    return any;
+  const auto error_of = [](const RunRecord& r, const std::string& e) {
+    const Json::Value* v = find_path(r.summary["validation"], e);
+    const bool ok = v && v->isNumeric() && v->asDouble() != 0.0 && std::isfinite(v->asDouble());
+    return ok ? std::abs(v->asDouble()) : std::nan("");
   };
-  std::string data, unstable = "# wall_seconds\t" + errors.front() + "\n", line;
-  std::size_t plotted = 0;
-  for (const std::string& name : names) {
-    std::string block;
-    for (const RunRecord* r : curves[name])
-      if (point(*r, line)) {
-        block += line + "\n";
-        if (!r->summary["stable"].asBool()) unstable += line + "\n";
+  // For an error against the finest run: Richardson's estimate of the order and of the finest
+  // run's own error (converged_reference.hpp); null otherwise.
+  const auto richardson = [](const std::vector<RunRecord*>& curve, const std::string& e) {
+    const std::string prefix = "converged.";
+    if (e.rfind(prefix, 0) == 0)
+      for (const RunRecord* r : curve) {
+        const Json::Value& estimate = r->summary["validation"]["converged"]["reference"][e.substr(prefix.size())];
+        if (estimate.isMember("reference_error")) return estimate;
       }
+    return Json::Value();
+  };
+  const std::string time_columns = "wall_seconds\twall_seconds_min\twall_seconds_max";
+  std::string data, unstable = "# " + time_columns, orders = "configuration,error,order,points,reference_error\n";
+  for (const std::string& e : errors) unstable += "\t" + e;
+  unstable += "\n";
+  bool any_unstable = false;
+  std::size_t plotted = 0;
+  Configurations c = configurations(study, records);
+  for (const std::string& name : c.names) {
+    std::string block;
+    std::vector<std::vector<double>> dps(errors.size()), values(errors.size());
+    for (const RunRecord* r : c.curves[name]) {
+      if (r->summary.isNull() || r->wall.empty()) continue;
+      const bool stable = r->summary["stable"].asBool();
+      const auto wall = RunRecord::spread(r->wall);
+      std::string line = io::format_double(wall[0]) + "\t" + io::format_double(wall[1]) + "\t" + io::format_double(wall[2]);
+      bool any = false;
+      for (std::size_t k = 0; k < errors.size(); ++k) {
+        const double e = error_of(*r, errors[k]);
+        line.append("\t").append(std::isfinite(e) ? io::format_double(e) : std::string("NaN"));
+        any = any || std::isfinite(e);
+        if (std::isfinite(e) && stable) dps[k].push_back(r->dp()), values[k].push_back(e);
+      }
+      if (!any) continue;
+      block += line + "\n";
+      if (!stable) unstable += line + "\n", any_unstable = true;
+    }
     if (block.empty()) continue;
-    std::string header = "wall_seconds";
-    for (std::size_t e = 0; e < errors.size(); ++e) header += "\t" + name;
+    std::string header = time_columns;
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      const Json::Value estimate = richardson(c.curves[name], errors[k]);
+      const std::optional<double> order = estimate.isNull() ? observed_order(dps[k], values[k]) : estimate["order"].asDouble();
+      char text[32] = "";
+      if (order) std::snprintf(text, sizeof text, " (p = %.2f)", *order);
+      header += "\t" + name + text;
+      orders += csv_field(name) + "," + csv_field(errors[k]) + "," + (order ? io::format_double(*order) : std::string()) + "," +
+                std::to_string(values[k].size()) + "," +
+                (estimate.isNull() ? std::string() : io::format_double(estimate["reference_error"].asDouble())) + "\n";
+    }
     data += header + "\n" + block + "\n\n";
     ++plotted;
   }
+  io::write_file_atomic(out.file("observed_orders.csv"), orders);
   if (plotted == 0) return false;
   io::write_file_atomic(out.file("error_vs_runtime.dat"), data);
-  const bool any_unstable = unstable.find('\n') + 1 < unstable.size();
   if (any_unstable) io::write_file_atomic(out.file("error_vs_runtime_unstable.dat"), unstable);
-  // Panels of 700 pixels side by side; one key, right of the last, in columns of 45 entries.
+  // Panels of 700 pixels side by side, each with its key (its curves' orders) while a dozen
+  // curves fit; more: one key, right of the last panel, in columns of 45 entries.
   const std::size_t panels = errors.size(), key_columns = (plotted + (any_unstable ? 1 : 0) + 44) / 45;
-  const double panel = 700.0, key = 260.0 * static_cast<double>(key_columns);
+  const bool keys_inside = plotted <= 12;
+  const double panel = 700.0, key = keys_inside ? 0.0 : 300.0 * static_cast<double>(key_columns);
   const double width = panel * static_cast<double>(panels) + key;
   std::string gp = "# Drawn by sph study; rerun with: gnuplot error_vs_runtime.gp (in this folder)\n"
                    "set terminal pngcairo size " + std::to_string(static_cast<int>(width)) + ",650 font ',10' noenhanced\n"
                    "set output (ARGC > 0 ? ARG1 : 'error_vs_runtime.png')\nset datafile separator tab\nset logscale xy\nset grid\n"
-                   "set xlabel 'wall seconds'\nset multiplot\n";
+                   "set xlabel 'wall seconds (median of the repeats, their range as a bar)'\nset multiplot\n";
   for (std::size_t e = 0; e < panels; ++e) {
     const bool last = e + 1 == panels;
-    const std::string column = std::to_string(e + 2);
+    const std::string column = std::to_string(e + 4);
     gp += "set origin " + io::format_double(panel * static_cast<double>(e) / width) + ", 0\nset size " +
           io::format_double((panel + (last ? key : 0.0)) / width) + ", 1\n";
-    gp += last ? "set key outside right top maxrows 45 font ',8'\n" : "unset key\n";
-    gp += "set title " + io::gnuplot_string("validation." + errors[e] + " against wall time" +
-                                            (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over)) + "\n";
-    gp += "set ylabel " + io::gnuplot_string(errors[e]) + "\n";
+    gp += keys_inside ? "set key inside right top font ',8'\n" : last ? "set key outside right top maxrows 45 font ',8'\n" : "unset key\n";
+    gp += "set title " + io::gnuplot_string("|validation." + errors[e] + "| against wall time" +
+                                            (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over +
+                                                                                          " (p: observed order in dp)")) + "\n";
+    gp += "set ylabel " + io::gnuplot_string("|" + errors[e] + "|") + "\n";
     gp += "plot for [k=0:" + std::to_string(plotted - 1) + "] 'error_vs_runtime.dat' index k using 1:" + column +
-          " with linespoints lw 1.5 pt 7 ps 0.8 title columnheader(" + column + ")";
+          ":2:3 with xerrorlines lw 1.5 pt 7 ps 0.8 title columnheader(" + column + ")";
     if (any_unstable)
       gp += ", 'error_vs_runtime_unstable.dat' using 1:" + column + " with points pt 2 ps 2.5 lw 2 lc rgb 'red' title 'unstable'";
     gp += "\n";
@@ -363,6 +454,11 @@ Study read_study_file(const std::filesystem::path& file) {
       if (key == "scene") study.scene = v.as<std::string>();
       else if (key == "out") study.out = v.as<std::string>();
       else if (key == "curve_over") study.curve_over = v.IsNull() ? "" : v.as<std::string>();
+      else if (key == "repeats") {
+        study.repeats = v.as<int>();
+        if (study.repeats < 1 || study.repeats > max_study_repeats)
+          throw SceneError(where + ": repeats: a whole number from 1 to " + std::to_string(max_study_repeats));
+      }
       else if (key == "set")
         for (const YAML::Node& s : v) study.sets.push_back(s.as<std::string>());
       else if (key == "errors")
@@ -371,7 +467,7 @@ Study read_study_file(const std::filesystem::path& file) {
         if (!v.IsMap()) throw SceneError(where + ": sweep: expected a mapping of axes");
         for (const auto& axis : v) study.axes.push_back(read_axis(axis.second, axis.first.as<std::string>(), where));
       } else if (key != "description")
-        throw SceneError(where + ": unknown key '" + key + "' (scene, out, set, sweep, curve_over, errors, description)");
+        throw SceneError(where + ": unknown key '" + key + "' (scene, out, set, sweep, curve_over, errors, repeats, description)");
     } catch (const YAML::Exception& e) {
       throw SceneError(where + ": " + key + ": " + e.what());
     }
@@ -380,6 +476,56 @@ Study read_study_file(const std::filesystem::path& file) {
   if (study.out.empty()) study.out = std::filesystem::path("out/studies") / file.stem();
   return study;
 }
+
+namespace {
+
+// A run's folder for its repeat `r` (0: the first).
+std::string repeat_folder(const std::string& folder, int r) {
+  return r == 0 ? folder : folder + ".repeat-" + std::to_string(r + 1);
+}
+
+// The summary of a run that finished in `dir` before, made from the same scene text and
+// overrides; null otherwise (a folder made otherwise is run again).
+Json::Value finished_before(const std::filesystem::path& dir, const SceneText& text, const std::string& overrides) {
+  if (!std::filesystem::is_regular_file(dir / "summary.json") || read_kept(dir / "study_overrides.txt") != overrides ||
+      read_kept(dir / "scene.yaml") != text.yaml)
+    return Json::Value();
+  Json::Value summary;
+  try {
+    summary = read_summary(dir);
+  } catch (const std::exception&) {
+    return Json::Value();
+  }
+  const bool finished = !summary["interrupted"].asBool() && summary["status"].asString() != "running";
+  return finished ? summary : Json::Value();
+}
+
+// What became of a run made now: its summary, or why there is none.
+struct Attempt {
+  Json::Value summary;  // null when it failed or was interrupted
+  std::string failure;
+  bool interrupted = false;
+};
+
+Attempt run_in(const std::filesystem::path& dir, const SceneText& text, const std::vector<std::string>& sets,
+               const std::string& overrides, const std::atomic<bool>* stop_requested) {
+  Attempt a;
+  try {
+    if (const std::string refused = ready_run_folder(dir); !refused.empty()) throw std::runtime_error(refused);
+    const Scene scene = parse_scene(text.yaml, text.source, sets);
+    const RunResult result = run_scene(scene, {dir, true, false, stop_requested});
+    io::OutputDirectory kept(dir, is_run_output);
+    io::write_file_atomic(kept.file("study_overrides.txt"), overrides);
+    io::write_file_atomic(kept.file("scene.yaml"), text.yaml);
+    if (result.interrupted) a.interrupted = true, a.failure = "interrupted";
+    else a.summary = result.summary;
+  } catch (const std::exception& e) {
+    a.failure = e.what();
+  }
+  return a;
+}
+
+}  // namespace
 
 StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_requested, bool progress) {
   StudyOutcome outcome;
@@ -390,53 +536,45 @@ StudyOutcome run_study(const Study& study, const std::atomic<bool>* stop_request
   std::vector<RunRecord> records;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const StudyPoint& p = points[k];
-    RunRecord record{p, Json::Value(), ""};
-    const std::filesystem::path dir = study.out / p.folder;
+    RunRecord record{p, Json::Value(), "", {}, {}};
     std::vector<std::string> sets = study.sets;
     sets.insert(sets.end(), p.sets.begin(), p.sets.end());
-    std::string overrides;  // kept with the run, with the scene's text: a folder made otherwise is run again
+    std::string overrides;
     for (const std::string& set : sets) overrides += set + "\n";
-    if (std::filesystem::is_regular_file(dir / "summary.json") && read_kept(dir / "study_overrides.txt") == overrides &&
-        read_kept(dir / "scene.yaml") == text.yaml) {
-      try {
-        record.summary = read_summary(dir);
-      } catch (const std::exception&) {
-      }
-      if (!record.summary.isNull() && !record.summary["interrupted"].asBool() && record.summary["status"].asString() != "running") {
+    for (int r = 0; r < study.repeats; ++r) {
+      const std::string folder = repeat_folder(p.folder, r);
+      Json::Value summary = finished_before(study.out / folder, text, overrides);
+      if (!summary.isNull()) {
         ++outcome.skipped;
-        records.push_back(std::move(record));
-        continue;
-      }
-      record.summary = Json::Value();
-    }
-    if (outcome.interrupted) continue;  // the rest is for the next call
-    if (progress) std::fprintf(stderr, "sph study: [%zu/%zu] %s\n", k + 1, points.size(), p.folder.c_str());
-    try {
-      if (const std::string refused = ready_run_folder(dir); !refused.empty()) throw std::runtime_error(refused);
-      const Scene scene = parse_scene(text.yaml, text.source, sets);
-      const RunResult result = run_scene(scene, {dir, true, false, stop_requested});
-      record.summary = result.summary;
-      io::OutputDirectory kept(dir, is_run_output);
-      io::write_file_atomic(kept.file("study_overrides.txt"), overrides);
-      io::write_file_atomic(kept.file("scene.yaml"), text.yaml);
-      if (result.interrupted) {
-        outcome.interrupted = true;
-        record.summary = Json::Value();
-        record.failure = "interrupted";
+      } else if (outcome.interrupted) {
+        break;  // the rest is for the next call
       } else {
+        if (progress) std::fprintf(stderr, "sph study: [%zu/%zu] %s\n", k + 1, points.size(), folder.c_str());
+        const Attempt a = run_in(study.out / folder, text, sets, overrides, stop_requested);
+        if (a.summary.isNull()) {
+          record.failure = a.failure;
+          if (a.interrupted) outcome.interrupted = true;
+          else ++outcome.failed;
+          if (progress && !a.interrupted) std::fprintf(stderr, "sph study:   failed: %s\n", a.failure.c_str());
+          break;  // a failed run is not repeated
+        }
+        summary = a.summary;
         ++outcome.ran;
+        if (progress) {
+          const bool stable = summary["stable"].asBool();
+          const std::string why = summary["diagnosis"].asString().empty() ? summary["instability"]["text"].asString()
+                                                                          : summary["diagnosis"].asString();
+          std::fprintf(stderr, "sph study:   %s, %.1f s%s%s\n", stable ? "stable" : "UNSTABLE", summary["wall_seconds"].asDouble(),
+                       stable ? "" : ": ", stable ? "" : why.c_str());
+        }
       }
-      if (progress && !result.interrupted)
-        std::fprintf(stderr, "sph study:   %s, %.1f s%s%s\n", result.stable ? "stable" : "UNSTABLE",
-                     result.summary["wall_seconds"].asDouble(), result.stable ? "" : ": ",
-                     result.stable ? "" : (result.diagnosis.empty() ? result.summary["instability"]["text"].asString() : result.diagnosis).c_str());
-    } catch (const std::exception& e) {
-      ++outcome.failed;
-      record.failure = e.what();
-      if (progress) std::fprintf(stderr, "sph study:   failed: %s\n", e.what());
+      record.wall.push_back(summary["wall_seconds"].asDouble());
+      record.cpu.push_back(summary["cpu_seconds"].asDouble());
+      if (r == 0) record.summary = std::move(summary);
     }
     records.push_back(std::move(record));
   }
+  add_converged_errors(study, study.out, records);
   write_table(out, study, records);
   outcome.plotted = write_plot(out, study, records);
   return outcome;

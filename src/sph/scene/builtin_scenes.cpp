@@ -278,6 +278,40 @@ analysis:
   U: U
 )";
 
+// Monaghan's (1994) elliptical drop: a circle of water of radius R, no walls, no gravity, started
+// with the velocity (-A0 x, A0 y) and the pressure of that flow, stretches into an ellipse whose
+// semi-axes follow an ODE (analytic_solutions.hpp); to his t = 0.0076 s, b = 1.94 R.
+constexpr std::string_view elliptical_drop_yaml = R"(# Elliptical drop: a circular drop stretched by its initial velocity into an ellipse.
+name: elliptical_drop
+description: A circular drop with the velocity (-A0 x, A0 y) stretches into an ellipse (Monaghan 1994), against its ODE.
+parameters:
+  R: 1.0                   # the drop's radius [m]
+  A0: 100                  # the initial strain rate [1/s]: the rim moves at A0 R
+  rho: 1000
+  resolution: 40           # particles across the radius
+dp: R/resolution
+kernel: gaussian
+integrator: verlet
+rho0: rho
+c0: 14*A0*R              # Monaghan's 1400 m/s: the density varies by about 0.5 %
+viscosity: 0
+artificial_viscosity: 0
+gravity: [0, 0]
+end_time: 0.0076
+output_interval: 0.0002
+pictures: [0, 0.0076]
+picture_field: pressure
+fluid:
+  - circle: {centre: [0, 0], radius: R}
+    velocity: [-A0*x, A0*y]
+    pressure: rho*A0^2/2*(R^2 - x^2 - y^2)
+domain:
+  box: [-1.5*R, -2.5*R, 1.5*R, 2.5*R]
+analysis:
+  type: elliptical_drop
+  A0: A0
+)";
+
 // A channel fed for ever: an inlet at the left at the mean velocity U (ramped up over 0.2 s), an
 // outlet at the right at zero pressure, plates 1 cm apart and 5 cm long. Re = U H / nu = 10, so
 // the uniform inflow develops into the parabola u = 6 U y (H - y) / H^2 within about 0.6 H.
@@ -345,6 +379,7 @@ const std::vector<BuiltinScene> scenes = {
     {"hydrostatic", "water at rest in a tank (pressure against rho g (H - y), spurious speeds)", hydrostatic_yaml},
     {"poiseuille", "plane Poiseuille flow start-up (Morris, Fox & Zhu 1997 series)", poiseuille_yaml},
     {"couette", "plane Couette flow start-up, the upper plate moving (series solution)", couette_yaml},
+    {"elliptical_drop", "a circular drop stretched into an ellipse (Monaghan 1994, against the ODE of its semi-axes)", elliptical_drop_yaml},
     {"channel", "plane channel between an inlet and an outlet (open boundaries), Re = 10", channel_yaml},
 };
 

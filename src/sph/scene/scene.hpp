@@ -120,6 +120,9 @@ struct PoiseuilleAnalysis {  // start-up of plane Poiseuille flow between walls 
 struct CouetteAnalysis {  // start-up of plane Couette flow: the wall at y1 moves at U along x
   double y0, y1, U;
 };
+struct EllipticalDropAnalysis {  // a circular drop stretched by (-A0 x, A0 y) into an ellipse
+  double A0;
+};
 struct TankDrainAnalysis {  // a tank drained through an outlet: the outflow rate, the gas breakthrough
   Rectangle intake;         // gas reaching it has broken through (the drain's mouth under the plate)
   Rectangle watched;        // where the lattice is judged on its own (under the plate)
@@ -135,7 +138,7 @@ struct TankDrainAnalysis {  // a tank drained through an outlet: the outflow rat
   double rate_from;         // the rate is measured from this time [s] (after the ramp and the start-up)
 };
 using Analysis = std::variant<std::monostate, DamBreakAnalysis, TaylorGreenAnalysis, HydrostaticAnalysis,
-                              PoiseuilleAnalysis, CouetteAnalysis, TankDrainAnalysis>;
+                              PoiseuilleAnalysis, CouetteAnalysis, EllipticalDropAnalysis, TankDrainAnalysis>;
 
 struct Scene {
   std::string name;

@@ -365,7 +365,7 @@ Analysis read_analysis(const SceneSection& top, const Scene& scene) {
   };
   const std::string key = detailed ? "type" : "analysis";
   const std::string type =
-      a.choice(key, {"none", "dam_break", "taylor_green", "hydrostatic", "poiseuille", "couette", "tank_drain"}, "none");
+      a.choice(key, {"none", "dam_break", "taylor_green", "hydrostatic", "poiseuille", "couette", "elliptical_drop", "tank_drain"}, "none");
   const FluidRegion& first = scene.fluids.front();
   const Rectangle column = bounding_box(first.shape);
   const Domain& d = scene.solver.domain;
@@ -388,6 +388,10 @@ Analysis read_analysis(const SceneSection& top, const Scene& scene) {
   } else if (type == "couette") {
     if (!d.periodic_x || !detailed) a.fail(key, "the Couette analysis needs a domain periodic in x and `U:`, the moving wall's speed");
     analysis = CouetteAnalysis{parameter("y0", column.y0), parameter("y1", column.y1), positive_parameter("U", 1.0)};
+  } else if (type == "elliptical_drop") {
+    if (!std::holds_alternative<Circle>(first.shape) || !scene.walls.empty() || !detailed)
+      a.fail(key, "the elliptical-drop analysis needs a circle as fluid.0, no walls, and `A0:`, its initial strain rate");
+    analysis = EllipticalDropAnalysis{positive_parameter("A0", 1.0)};
   } else if (type == "tank_drain") {
     analysis = read_tank_drain(a, scene, detailed);
   }
