@@ -1,14 +1,23 @@
 #!/usr/bin/env bash
-# The long validation runs (about an hour and a half on 2 cores), two at a time on one thread each:
+# The validation suite (CTest label `validation`, not in the default test run): reruns what the
+# reports' numbers come from and checks each against its stated value and tolerance in one table.
+# About two and a half hours on 2 cores:
 #   - the paper's Fig. 3 study at 3200 fluid particles: cubic + leapfrog, Gaussian + leapfrog,
 #     Gaussian + Verlet, to t = 1 s;
 #   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to
 #     t = 0.3 s: the whole front table (T <= 3.33) and the height table to tau = 2.5, in the paper's
 #     configuration (dam_break_paper) and in the default's (dam_break: Wendland, delta-SPH, shifting);
 #   - the analytic benchmarks (Taylor-Green, hydrostatic, Poiseuille) at two resolutions, the
-#     hydrostatic tank also with artificial viscosity 0.01.
-# Then tabulates them (sph compare) into out/validation/*.md and plots the dam breaks.
-# A run whose summary.json exists is kept (delete its folder to redo it).
+#     hydrostatic tank also with artificial viscosity 0.01;
+#   (these two at a time on one thread each, about an hour and a half), then
+#   - the convergence studies (docs/studies/convergence_*.yaml: the candidates' observed orders on
+#     the elliptical drop, the Taylor-Green vortex, Poiseuille's start-up and the dam break against
+#     its finest run, each run timed three times; about an hour, on all threads).
+# Then tabulates the runs (sph compare) into OUT/*.md, plots the dam breaks, and checks every row
+# of scripts/validation_rows.tsv (scripts/validation_table.py: OUT/validation_table.md, printed;
+# the exit status is 1 when a row is outside its tolerance or was not run).
+# A run whose summary.json exists is kept (delete its folder to redo it); a study skips what it
+# finished.
 #   scripts/validate.sh [OUT=out/validation]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,4 +58,9 @@ printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift;
   "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 hydrostatic_20_av hydrostatic_40_av poiseuille_20 poiseuille_40 > benchmarks.md
 )
 scripts/plot_dam_break.sh "$out/dam_break_3200" "$out/dam_break_12800" "$out/dam_break_51200"
-echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md"
+for study in elliptical_drop taylor_green poiseuille dam_break; do
+  "$sph" study "docs/studies/convergence_$study.yaml" --out "$out/studies/convergence_$study" > "$out/convergence_$study.log" 2>&1 ||
+    echo "the convergence study $study failed: $out/convergence_$study.log"
+done
+echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md, $out/studies/convergence_*/"
+scripts/validation_table.py "$out"

@@ -31,3 +31,8 @@ target_compile_definitions(runner_test PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_
 # The real binary on hostile input: exit codes, messages, signals (tests/app/cli_test.sh).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sph>)
 set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# The validation suite: hours of runs, so not in the default test run (scripts/test.sh leaves the
+# label out); ctest --test-dir build -L validation, or scripts/validate.sh.
+add_test(NAME validation COMMAND ${PROJECT_SOURCE_DIR}/scripts/validate.sh ${PROJECT_SOURCE_DIR}/out/validation)
+set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 14400)
