@@ -23,7 +23,8 @@ for name, runs in curves.items():
     points = []
     for r in runs:
         value = r.get("validation." + error, "")
-        if r["stable"] == "1" and value not in ("", "nan") and r["wall_seconds"] not in ("", "nan"):
+        # A zero is the reference itself (an error against the finest run), no point of the curve.
+        if r["stable"] == "1" and value not in ("", "nan") and float(value) != 0.0 and r["wall_seconds"] not in ("", "nan"):
             points.append((float(r["wall_seconds"]), abs(float(value)), r[curve_axis]))
     points.sort()
     reached, bound = None, ""

@@ -46,6 +46,9 @@ runs=(
   "hydrostatic_40 hydrostatic --set resolution=40"
   "hydrostatic_20_av hydrostatic --set resolution=20 --set artificial_viscosity=0.01"
   "hydrostatic_40_av hydrostatic --set resolution=40 --set artificial_viscosity=0.01"
+  "elliptical_drop_40_default elliptical_drop --set resolution=40 --set kernel=wendland --set density_diffusion=on --set shifting=on"
+  "elliptical_drop_40_c0x2 elliptical_drop --set resolution=40 --set kernel=wendland --set density_diffusion=on --set shifting=on --set c0=2800"
+  "elliptical_drop_40_c0x4 elliptical_drop --set resolution=40 --set kernel=wendland --set density_diffusion=on --set shifting=on --set c0=5600"
   "poiseuille_20 poiseuille --set resolution=20"
   "poiseuille_40 poiseuille --set resolution=40"
 )

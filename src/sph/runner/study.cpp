@@ -369,10 +369,10 @@ bool write_plot(io::OutputDirectory& out, const Study& study, std::vector<RunRec
     const std::string column = std::to_string(e + 4);
     gp += "set origin " + io::format_double(panel * static_cast<double>(e) / width) + ", 0\nset size " +
           io::format_double((panel + (last ? key : 0.0)) / width) + ", 1\n";
-    gp += keys_inside ? "set key inside right top font ',8'\n" : last ? "set key outside right top maxrows 45 font ',8'\n" : "unset key\n";
-    gp += "set title " + io::gnuplot_string("|validation." + errors[e] + "| against wall time" +
-                                            (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over +
-                                                                                          " (p: observed order in dp)")) + "\n";
+    gp += keys_inside ? "set key inside right top font ',8'" : last ? "set key outside right top maxrows 45 font ',8'" : "unset key";
+    gp += keys_inside || last ? " title 'p: observed order in dp'\n" : "\n";
+    gp += "set title " + io::gnuplot_string("|" + errors[e] + "|" +
+                                            (study.curve_over.empty() ? std::string() : ", each curve over " + study.curve_over)) + "\n";
     gp += "set ylabel " + io::gnuplot_string("|" + errors[e] + "|") + "\n";
     gp += "plot for [k=0:" + std::to_string(plotted - 1) + "] 'error_vs_runtime.dat' index k using 1:" + column +
           ":2:3 with xerrorlines lw 1.5 pt 7 ps 0.8 title columnheader(" + column + ")";
