@@ -58,7 +58,8 @@ printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift;
   cd "$out"
   fig3="fig3_cubic_leapfrog fig3_gaussian_leapfrog fig3_gaussian_verlet"
   "$sph" compare $fig3 --picture pressure_t0.400.png --out fig3_t0.4.png > fig3.md
-  "$sph" compare $fig3 --picture pressure_t0.800.png --out fig3_t0.8.png > /dev/null
+  # cubic + leapfrog throws its spray over the back wall before t = 0.8 s and stops there
+  "$sph" compare fig3_gaussian_leapfrog fig3_gaussian_verlet --picture pressure_t0.800.png --out fig3_t0.8.png > /dev/null
   "$sph" compare dam_break_3200 dam_break_12800 dam_break_51200 > dam_break_resolution.md
   "$sph" compare dam_break_default_3200 dam_break_default_12800 dam_break_default_51200 > dam_break_default_resolution.md
   "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 hydrostatic_20_av hydrostatic_40_av poiseuille_20 poiseuille_40 > benchmarks.md
