@@ -236,7 +236,8 @@ class ChannelStartupProbe final : public AnalysisProbe {
 // The drop's semi-axes against Monaghan's ellipse. Each is measured by the fluid's second moment
 // about its centre of mass, relative to the initial lattice's: the exact flow is a linear map
 // (x, y) -> (a x, b y) / R, under which sum m y^2 grows exactly as b^2, so a lattice that moved
-// with it would measure no error at any resolution (a boundary particle's extent would).
+// with it would measure no error at any resolution (the outermost particle's extent would carry
+// the lattice's own offset from the circle).
 class EllipticalDropProbe final : public AnalysisProbe {
  public:
   EllipticalDropProbe(const Scene& scene, const EllipticalDropAnalysis& a)

@@ -113,7 +113,8 @@ struct RunClock {
     a(total, cpu, profile.seconds, output_seconds);
     if (!a.loading()) return;
     const auto valid = [](double t) { return t >= 0.0 && std::isfinite(t); };
-    if (!(valid(total) && valid(cpu) && valid(output_seconds))) a.refuse("a wall time of " + std::to_string(total) + " s");
+    if (!(valid(total) && valid(cpu) && valid(output_seconds)))
+      a.refuse("a wall time of " + std::to_string(total) + " s, a CPU time of " + std::to_string(cpu) + " s");
     earlier_seconds = total;
     earlier_cpu_seconds = cpu;
   }
