@@ -40,7 +40,7 @@ for name, runs in curves.items():
 
 results.sort(key=lambda x: (x[0] is None, x[0] or 0.0))
 fastest = next((r[0] for r in results if r[0] is not None), None)
-print(f"| configuration | wall s to |{error}| = {target:g} | x the fastest | smallest error of its stable runs | stable runs |")
+print(f"| configuration | wall s to an error of {target:g} in {error} | x the fastest | smallest error of its stable runs | stable runs |")
 print("|---|---|---|---|---|")
 for reached, name, best, n, bound in results:
     when = f"{bound}{reached:.3g}" if reached is not None else "not reached"
