@@ -12,7 +12,8 @@
 #   (these two at a time on one thread each, about an hour and a half), then
 #   - the convergence studies (docs/studies/convergence_*.yaml: the candidates' observed orders on
 #     the elliptical drop, the Taylor-Green vortex, Poiseuille's start-up and the dam break against
-#     its finest run, each run timed three times; about an hour, on all threads).
+#     its finest run, each run timed three times; about an hour, on all threads), and the default's
+#     study at 3200 fluid particles (docs/studies/default.yaml, stability.md; 12 minutes).
 # Then tabulates the runs (sph compare) into OUT/*.md, plots the dam breaks, and checks every row
 # of scripts/validation_rows.tsv (scripts/validation_table.py: OUT/validation_table.md, printed;
 # the exit status is 1 when a row is outside its tolerance or was not run).
@@ -65,9 +66,9 @@ printf '%s\n' "${runs[@]}" | xargs -P 2 -I{} bash -c 'set -- {}; name=$1; shift;
   "$sph" compare taylor_green_50 taylor_green_100 hydrostatic_20 hydrostatic_40 hydrostatic_20_av hydrostatic_40_av poiseuille_20 poiseuille_40 > benchmarks.md
 )
 scripts/plot_dam_break.sh "$out/dam_break_3200" "$out/dam_break_12800" "$out/dam_break_51200"
-for study in elliptical_drop taylor_green poiseuille dam_break; do
-  "$sph" study "docs/studies/convergence_$study.yaml" --out "$out/studies/convergence_$study" > "$out/convergence_$study.log" 2>&1 ||
-    echo "the convergence study $study failed: $out/convergence_$study.log"
+for study in convergence_elliptical_drop convergence_taylor_green convergence_poiseuille convergence_dam_break default; do
+  "$sph" study "docs/studies/$study.yaml" --out "$out/studies/$study" > "$out/$study.log" 2>&1 ||
+    echo "the study $study failed: $out/$study.log"
 done
-echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md, $out/studies/convergence_*/"
+echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md, $out/studies/*/"
 scripts/validation_table.py "$out"
