@@ -22,10 +22,12 @@ struct Series {
   std::vector<double> t, value;
 };
 
-// The columns of a CSV table of numbers with a header, by name; those missing are absent. Empty
-// fields and "nan" read as NaN.
-std::map<std::string, std::vector<double>> read_table(const std::filesystem::path& file) {
-  std::map<std::string, std::vector<double>> table;
+// The columns of a CSV table of numbers with a header, by name.
+using Table = std::map<std::string, std::vector<double>>;
+
+// A file's table; empty when it cannot be read. Empty fields and "nan" read as NaN.
+Table read_table(const std::filesystem::path& file) {
+  Table table;
   std::string text;
   try {
     text = io::read_file(file, largest_table, io::Links::refuse);
@@ -49,7 +51,7 @@ std::map<std::string, std::vector<double>> read_table(const std::filesystem::pat
   return table;
 }
 
-std::optional<Series> series(const std::map<std::string, std::vector<double>>& table, const std::string& t, const std::string& v) {
+std::optional<Series> series(const Table& table, const std::string& t, const std::string& v) {
   const auto ti = table.find(t), vi = table.find(v);
   if (ti == table.end() || vi == table.end()) return std::nullopt;
   return Series{ti->second, vi->second};
@@ -101,22 +103,28 @@ std::vector<Json::Value> converged_dam_break_errors(const std::vector<ResolvedRu
   // Finest last.
   std::sort(with_files.begin(), with_files.end(), [&](std::size_t a, std::size_t b) { return runs[a].dp > runs[b].dp; });
   const std::size_t finest = with_files.back();
-  std::string far_wall;
-  {
-    const auto probes = read_table(runs[finest].dir / "probes.csv");
-    for (const auto& [name, values] : probes)
-      if (name.rfind("far_wall", 0) == 0 && (far_wall.empty() || name < far_wall)) far_wall = name;
-  }
+  // Each file read once: a run's table serves its front and its height.
+  std::map<std::filesystem::path, Table> tables;
+  const auto table = [&](const std::filesystem::path& file) -> const Table& {
+    const auto it = tables.find(file);
+    return it != tables.end() ? it->second : tables.emplace(file, read_table(file)).first->second;
+  };
+  std::string far_wall;  // the first by name (the table's order)
+  for (const auto& [name, values] : table(runs[finest].dir / "probes.csv"))
+    if (name.rfind("far_wall", 0) == 0) {
+      far_wall = name;
+      break;
+    }
   std::vector<Quantity> quantities{{"front_rms", "dam_break_validation.csv", "T", "Z", false},
                                    {"height_rms", "dam_break_validation.csv", "tau", "H", false}};
   if (!far_wall.empty()) quantities.push_back({"far_wall_pressure_rms", "probes.csv", "t", far_wall, true});
   for (const Quantity& q : quantities) {
-    const auto reference = series(read_table(runs[finest].dir / q.file), q.time_column, q.value_column);
+    const auto reference = series(table(runs[finest].dir / q.file), q.time_column, q.value_column);
     if (!reference) continue;
     std::vector<double> dps, differences;
     for (const std::size_t k : with_files) {
       if (k == finest) continue;
-      const auto run = series(read_table(runs[k].dir / q.file), q.time_column, q.value_column);
+      const auto run = series(table(runs[k].dir / q.file), q.time_column, q.value_column);
       const double d = run ? rms_difference(*run, *reference, q.relative) : std::numeric_limits<double>::quiet_NaN();
       out[k][q.name] = d;
       dps.push_back(runs[k].dp);
