@@ -18,6 +18,7 @@ add_library(sph2d
   sph/physics/smoothing_length.cpp
   sph/refinement/refinement.cpp
   sph/refinement/split_error.cpp
+  sph/solver/boundary_lists.cpp
   sph/solver/solver.cpp
   sph/boundary/open_boundaries.cpp
   sph/boundary/walls.cpp

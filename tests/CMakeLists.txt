@@ -17,7 +17,7 @@ sph_test(io_test io/io_test.cpp)
 target_link_libraries(io_test PRIVATE ${VTK_LIBRARIES})  # reads the files back with VTK's readers
 sph_test(time_test time/integrators_test.cpp)
 sph_test(physics_test physics/lattice_gradients_test.cpp physics/brute_force_physics_test.cpp)
-sph_test(solver_test solver/solver_test.cpp support/allocation_counter.cpp)
+sph_test(solver_test solver/solver_test.cpp solver/boundary_lists_test.cpp support/allocation_counter.cpp)
 sph_test(methods_test solver/methods_test.cpp)
 sph_test(refinement_test refinement/refinement_test.cpp)
 sph_test(geometry_test geometry/geometry_test.cpp)

@@ -401,39 +401,25 @@ std::vector<std::string> Solver::pass_names() const {
   return names;
 }
 
-namespace {
-
-// Drops from the lists of wall and outlet particles their boundary neighbours, in place: the lists
-// stay symmetric, and the slots of a list keep their place (first[i] does not move).
-void drop_boundary_pairs(const ParticleStore& s, NeighbourList& list) {
-  const std::size_t n = list.size();
-#pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.kind[i] == ParticleKind::fluid) continue;
-    std::uint32_t* const neighbours = list.indices.data() + list.first[i];
-    std::uint32_t kept = 0;
-    for (std::uint32_t k = 0; k < list.count[i]; ++k)
-      if (s.kind[neighbours[k]] == ParticleKind::fluid) neighbours[kept++] = neighbours[k];
-    list.count[i] = kept;
-  }
-  list.count_pairs();
-}
-
-}  // namespace
-
 void Solver::build_neighbours(bool pilot) { build_neighbours(neighbours_, pilot, {}); }
 
 void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed) {
+  // Only summation density (18) reads a pair of two boundary particles (boundary_lists.hpp). In a
+  // dam break they were a third of the pairs, and the walls 38 % of the particles searched, most
+  // of them above the water. A search for some particles (time bins) keeps every particle's
+  // fluid neighbours, listed or not, so it searches its own and drops the boundary pairs.
+  const bool boundaries_from_fluid = options_.density != DensityForm::summation && listed.empty();
+  if (boundaries_from_fluid) listed = boundary_lists_.fluid(store_);
   try {
     search_->build(SearchInput{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_, listed}, list);
   } catch (const std::invalid_argument& e) {
     throw SimulationError("at t = " + std::to_string(time_) + " s (step " + std::to_string(steps_) + "): " + e.what());
   }
-  // Wall and outlet particles take their rates from fluid neighbours only (continuity.hpp,
-  // newtonian_stress.hpp) and feel no force: only summation density (18) reads a pair of two
-  // boundary particles. In a dam break they were a third of the pairs (the tank's walls reach
-  // far above the water), and every pass walked them.
-  if (options_.density != DensityForm::summation) drop_boundary_pairs(store_, list);
+  if (boundaries_from_fluid) {
+    boundary_lists_.complete(store_, list);
+  } else if (options_.density != DensityForm::summation) {
+    drop_boundary_pairs(store_, list);
+  }
 }
 
 void Solver::search(bool pilot) {

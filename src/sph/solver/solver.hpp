@@ -32,6 +32,7 @@
 #include "sph/physics/pass.hpp"
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/refinement/refinement.hpp"
+#include "sph/solver/boundary_lists.hpp"
 #include "sph/time/scheme.hpp"
 #include "sph/time/time_bins.hpp"
 #include "sph/time/time_step.hpp"
@@ -253,6 +254,7 @@ class Solver final : private StepServices {
   std::unique_ptr<Refinement> refinement_;
   NeighbourList neighbours_;          // of every particle, from the last full search
   NeighbourList listed_neighbours_;   // time bins: of the particles a sub-step evaluates
+  BoundaryLists boundary_lists_;
   const NeighbourList* evaluated_ = &neighbours_;  // the lists the passes and the shift run over
   ParticleSteps particle_steps_;      // time bins: each particle's own step
   CellGrid sort_grid_;
