@@ -26,8 +26,8 @@ for k in $(seq "$runs"); do
   for code in pinned this; do
     sph="$build/apps/sph/sph"
     [ "$code" = pinned ] && sph="$pinned/build/apps/sph/sph"
-    "$sph" run dam_break --quiet --threads 2 --fixed-threads --set end_time=0.3822 --set vtk=off \
-      --set 'pictures=[]' --out "$out/$code.$k" > /dev/null
+    "$sph" run dam_break --threads 2 --fixed-threads --set end_time=0.3822 --set vtk=off \
+      --set 'pictures=[]' --out "$out/$code.$k" > "$out/$code.$k.log" 2>&1 || { cat "$out/$code.$k.log" >&2; exit 1; }
     python3 - "$out/$code.$k/summary.json" "$code" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

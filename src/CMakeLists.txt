@@ -9,6 +9,7 @@ add_library(sph2d
   sph/neighbours/linked_cells.cpp
   sph/neighbours/quadtree.cpp
   sph/neighbours/periodic_search.cpp
+  sph/neighbours/skinned_lists.cpp
   sph/time/scheme.cpp
   sph/time/leapfrog.cpp
   sph/time/verlet.cpp

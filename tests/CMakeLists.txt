@@ -12,7 +12,7 @@ endfunction()
 
 sph_test(particles_test particles/particle_store_test.cpp)
 sph_test(kernels_test kernels/kernels_test.cpp)
-sph_test(neighbours_test neighbours/neighbour_search_test.cpp support/allocation_counter.cpp)
+sph_test(neighbours_test neighbours/neighbour_search_test.cpp neighbours/skinned_lists_test.cpp support/allocation_counter.cpp)
 sph_test(io_test io/io_test.cpp)
 target_link_libraries(io_test PRIVATE ${VTK_LIBRARIES})  # reads the files back with VTK's readers
 sph_test(time_test time/integrators_test.cpp)

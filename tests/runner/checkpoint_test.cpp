@@ -75,7 +75,7 @@ class Resume : public ::testing::TestWithParam<Case> {
     ASSERT_EQ(b["resumed_at"].size(), 1u);
     EXPECT_NEAR(b["resumed_at"][0].asDouble(), GetParam().pause_at, 0.002);
     for (Json::Value* s : {&a, &b})
-      for (const char* timing : {"wall_seconds", "cpu_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints",
+      for (const char* timing : {"wall_seconds", "cpu_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints", "neighbour_searches",
                                  "time_shares", "steps_on_one_thread", "steps_on_all_threads"})
         s->removeMember(timing);
     EXPECT_EQ(a.toStyledString(), b.toStyledString());

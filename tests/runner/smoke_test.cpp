@@ -249,7 +249,7 @@ TEST(RunEstimate, CountsAndRefusals) {
   } catch (const SceneError& error) {
     const std::string what = error.what();
     EXPECT_EQ(what.rfind("'pair_data': the run would need about", 0), 0u) << what;
-    EXPECT_NE(what.find("with pair_data: recompute it would need about"), std::string::npos) << what;
+    EXPECT_NE(what.find("with pair_data: recompute and neighbour_skin: 0 it would need about"), std::string::npos) << what;
   }
   EXPECT_THROW(refuse_if_too_big(e, 24e9, 1e6), SceneError);  // 53 MB of output, 1 MB allowed
   EXPECT_NO_THROW(refuse_if_too_big(e, 24e9, 1e9));
@@ -260,7 +260,7 @@ TEST(RunEstimate, CountsAndRefusals) {
     ADD_FAILURE() << "2e10 particles accepted";
   } catch (const SceneError& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find("'dp': the run would need about 1.45e+04 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("'dp': the run would need about 1.8e+04 GB"), std::string::npos) << what;
     EXPECT_NE(what.find("resolution = 1e5 = 100000 (--set)"), std::string::npos) << what;
   }
 }

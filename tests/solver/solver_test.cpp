@@ -227,6 +227,40 @@ TEST(Solver, StoredAndRecomputedPairsGiveBitwiseTheSameRun) {
   }
 }
 
+// Lists kept with a skin are the lists of a search every step (skinned_lists.hpp), so the runs
+// are bitwise identical: through re-sorts (which renumber the particles), AKDE's growing h and
+// pilot lists, splitting, and a periodic scene; and the skin saves most of the searches.
+TEST(Solver, ListsKeptWithASkinGiveBitwiseTheSameRun) {
+  auto run = [](std::string_view yaml, std::vector<std::string> sets, const char* skin, std::size_t& searches) {
+    sets.push_back(std::string("neighbour_skin=") + skin);
+    Scene scene = parse_scene(std::string(yaml), "scene", sets);
+    BuiltScene built = build_scene(scene);
+    Solver solver(built.particles, built.solver);
+    for (int k = 0; k < 70; ++k) solver.step();
+    searches = solver.searches();
+    return built.particles;
+  };
+  const std::string_view dam_break = find_builtin_scene("dam_break")->yaml, vortex = find_builtin_scene("taylor_green")->yaml;
+  const std::vector<std::pair<std::string_view, std::vector<std::string>>> cases = {
+      {dam_break, {}},
+      {dam_break, every_method},
+      {dam_break, {"resolution=20", "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]", "refinement.merge=on"}},
+      {vortex, {}}};
+  for (const auto& [yaml, sets] : cases) {
+    std::size_t every_step = 0, kept = 0;
+    const ParticleStore searched = run(yaml, sets, "0", every_step), skinned = run(yaml, sets, "0.2", kept);
+    const std::string name = sets.empty() ? (yaml == vortex ? "taylor_green" : "dam_break") : sets.front();
+    EXPECT_TRUE(searched.x == skinned.x && searched.y == skinned.y && searched.vx == skinned.vx &&
+                searched.vy == skinned.vy && searched.rho == skinned.rho && searched.h == skinned.h && searched.id == skinned.id)
+        << name;
+    EXPECT_GE(every_step, 70u) << name;
+    EXPECT_LT(kept, every_step) << name;
+    if (sets.empty()) {
+      EXPECT_LT(3 * kept, every_step) << name;  // fixed h: a list lasts several steps
+    }
+  }
+}
+
 // The step loop allocates nothing once its buffers have grown (the first steps and the first sort
 // by cell size them), on a team of two threads, also with every stability method on.
 TEST(Solver, StepsAllocateNothingOnceWarm) {

@@ -199,6 +199,8 @@ void summarise_run(const Scene& scene, const Solver& solver, const ParticleStore
   s["integrator"] = std::string(solver.integrator_name());
   s["density"] = std::string(to_string(scene.solver.density));
   s["neighbour_search"] = std::string(solver.neighbour_search_name());
+  s["neighbour_skin"] = solver.neighbour_skin();
+  s["neighbour_searches"] = static_cast<Json::UInt64>(solver.searches());
   s["c0"] = scene.solver.eos.c0;
   s["viscosity"] = scene.solver.mu;
   s["artificial_viscosity"] = scene.solver.artificial_viscosity;

@@ -763,6 +763,9 @@ void read_solver_choices(const SceneSection& top, SolverOptions& o) {
   o.density = parse_density_form(top.choice("density", {"continuity", "summation"}, "continuity"));
   o.neighbour_backend =
       parse_neighbour_backend(top.choice("neighbour_search", {"linked_cells", "quadtree", "brute_force"}, "linked_cells"));
+  o.neighbour_skin = top.number("neighbour_skin", default_neighbour_skin);
+  require(o.neighbour_skin >= 0.0 && o.neighbour_skin <= 1.0, top, "neighbour_skin",
+          "must be from 0 (a search every step) to 1 (candidates to twice the cutoff)");
   o.sort_interval = top.integer("sort_interval", 20);
   require(o.sort_interval >= 0, top, "sort_interval", "must be >= 0 (0: never re-sort)");
   // store: faster; recompute: a third less memory in a large run (docs/reports/performance.md).

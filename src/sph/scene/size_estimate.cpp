@@ -23,6 +23,10 @@ namespace {
 // pi (reach / dp)^2 neighbours: fitted to the peak RSS of the plain dam break at 10^6 particles
 // with the Wendland and the Gaussian kernels (docs/reports/performance.md#peak-memory).
 constexpr double bytes_per_particle = 310.0, bytes_per_neighbour = 3.5, bytes_per_stored_column = 8.0;
+// Lists kept with a skin (neighbour_skin): the candidates, (1 + skin)^2 as many as the neighbours
+// at 4 B and a sixteenth of headroom, their first slot and count (12 B), and the positions, h and
+// ids they were searched at (32 B); AKDE keeps its pilot lists' too.
+constexpr double bytes_per_candidate = 4.25, bytes_per_kept_particle = 44.0;
 // A VTK frame, zlib-compressed, with a margin over the default dam break's.
 constexpr double vtk_bytes_per_particle = 100.0;
 constexpr double picture_bytes = 150e3, movie_frame_bytes = 30e3, row_bytes = 1e3;
@@ -91,8 +95,10 @@ RunEstimate estimate_run(const Scene& scene) {
   const double pictures = static_cast<double>(scene.output.picture_times.size());
   const double tiles = std::min(pictures, static_cast<double>(max_sheet_pictures)) * static_cast<double>(scene.output.picture_fields.size());
   e.picture_bytes = pictures > 1 ? 3.0 * tiles * picture_pixels * 3.0 : 0.0;
+  const double kept_lists = o.neighbour_skin > 0.0 ? (o.smoothing_length.form == SmoothingLengthForm::akde ? 2.0 : 1.0) : 0.0;
+  e.kept_bytes = e.particles() * kept_lists * (bytes_per_kept_particle + bytes_per_candidate * (1.0 + o.neighbour_skin) * (1.0 + o.neighbour_skin) * e.neighbours);
   e.memory_bytes = e.particles() * (bytes_per_particle + (bytes_per_neighbour + bytes_per_stored_column * stored_columns) * e.neighbours) +
-                   e.picture_bytes;
+                   e.kept_bytes + e.picture_bytes;
   e.memory_recomputed = e.particles() * (bytes_per_particle + bytes_per_neighbour * e.neighbours) + e.picture_bytes;
   // h = 1.3 dp gives 21 - 48 neighbours; far more, and h_over_dp is what to change.
   if (e.memory_key.empty()) e.memory_key = e.neighbours > 150 ? "h_over_dp" : "dp";
@@ -138,7 +144,8 @@ void refuse_if_too_big(const RunEstimate& e, double memory_bytes, double disk_by
   if (e.memory_bytes > memory_bytes && e.memory_recomputed <= memory_bytes)
     throw SceneError("'pair_data': the run would need about " + format_bytes(e.memory_bytes) + " of memory (" +
                      e.memory_reason + ", their kernel values stored) and " + format_bytes(memory_bytes) +
-                     " is available; with pair_data: recompute it would need about " + format_bytes(e.memory_recomputed));
+                     " is available; with pair_data: recompute" + (e.kept_bytes > 0.0 ? " and neighbour_skin: 0" : "") +
+                     " it would need about " + format_bytes(e.memory_recomputed));
   if (e.memory_bytes > memory_bytes)
     throw SceneError("'" + e.memory_key + "': the run would need about " + format_bytes(e.memory_bytes) + " of memory (" +
                      e.memory_reason + ") and " + format_bytes(memory_bytes) + " is available");

@@ -20,7 +20,8 @@ struct RunEstimate {
   double split_daughters = 0;      // the most splitting can add (every particle in a zone split)
   double neighbours = 0;           // per particle: pi (kernel reach / dp)^2
   double memory_bytes = 0;         // peak, every field and the neighbour data
-  double memory_recomputed = 0;    // the same with pair_data: recompute (nothing kept by pair)
+  double memory_recomputed = 0;    // the same with pair_data: recompute and neighbour_skin: 0 (nothing kept by pair)
+  double kept_bytes = 0;           // of memory_bytes, the lists kept with a skin (neighbour_skin)
   double picture_bytes = 0;        // of those, the sheet of pictures drawn at the end
   double frames = 0;               // output times: diagnostics rows, VTK frames
   double disk_bytes = 0;           // VTK frames, pictures, movie, tables

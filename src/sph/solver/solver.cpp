@@ -294,6 +294,10 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
                                   "; choose 1 to 8 bins (steps of dt down to dt / 128)");
     store_.enable(OptionalField::time_bin);
   }
+  if (options_.neighbour_skin > 0.0) {
+    skinned_.emplace(options_.neighbour_skin, periodicity_of(options_.domain));
+    pilot_skinned_ = skinned_;
+  }
   if (needs_strain_rate(options_)) store_.enable(OptionalField::strain_rate);
   if (options_.shifting) store_.enable(OptionalField::shift);
   if (options_.walls.model == WallModel::adami && viscous_terms_read_walls(options_)) store_.enable(OptionalField::viscous_velocity);
@@ -401,17 +405,29 @@ std::vector<std::string> Solver::pass_names() const {
   return names;
 }
 
-void Solver::build_neighbours(bool pilot) { build_neighbours(neighbours_, pilot, {}); }
+void Solver::build_neighbours(bool pilot) {
+  if (!skinned_) return build_neighbours(neighbours_, pilot, {}, support_);
+  // AKDE's pilot lists (of h0) and the lists of h are kept apart.
+  SkinnedLists& kept = pilot ? *pilot_skinned_ : *skinned_;
+  NeighbourList& candidates = pilot ? pilot_candidates_ : candidates_;
+  const SearchInput now{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_};
+  if (!kept.hold(now, store_.id)) {  // a NaN position holds nothing: the search names it
+    build_neighbours(candidates, pilot, {}, kept.candidate_support(support_));
+    kept.searched(now, store_.id);
+  }
+  kept.filter(now, candidates, neighbours_);
+}
 
-void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed) {
+void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed, double support) {
   // Only summation density (18) reads a pair of two boundary particles (boundary_lists.hpp). In a
   // dam break they were a third of the pairs, and the walls 38 % of the particles searched, most
   // of them above the water. A search for some particles (time bins) keeps every particle's
   // fluid neighbours, listed or not, so it searches its own and drops the boundary pairs.
   const bool boundaries_from_fluid = options_.density != DensityForm::summation && listed.empty();
   if (boundaries_from_fluid) listed = boundary_lists_.fluid(store_);
+  ++searches_;
   try {
-    search_->build(SearchInput{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_, listed}, list);
+    search_->build(SearchInput{store_.x, store_.y, pilot ? store_.h0 : store_.h, support, listed}, list);
   } catch (const std::invalid_argument& e) {
     throw SimulationError("at t = " + std::to_string(time_) + " s (step " + std::to_string(steps_) + "): " + e.what());
   }
@@ -441,7 +457,7 @@ void Solver::search(bool pilot) {
 }
 
 void Solver::search_listed(std::span<const std::uint8_t> listed) {
-  profile_.time(StepProfile::neighbours, [&] { build_neighbours(listed_neighbours_, false, listed); });
+  profile_.time(StepProfile::neighbours, [&] { build_neighbours(listed_neighbours_, false, listed, support_); });
   profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, listed_neighbours_, pair_columns_); });
   evaluated_ = &listed_neighbours_;
 }

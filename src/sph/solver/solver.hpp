@@ -24,6 +24,7 @@
 #include "sph/geometry/shapes.hpp"
 #include "sph/kernels/kernels.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
+#include "sph/neighbours/skinned_lists.hpp"
 #include "sph/particles/cell_grid.hpp"
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/equation_of_state.hpp"
@@ -110,6 +111,9 @@ enum class ViscousForm { stress, morris };
 ViscousForm parse_viscous_form(std::string_view name);
 std::string_view to_string(ViscousForm form);
 
+// The skin of the default dam break's fastest runs (0.1 - 0.3 ran alike: performance.md).
+inline constexpr double default_neighbour_skin = 0.2;
+
 struct SolverOptions {
   Kernel kernel = CubicSpline{};
   NeighbourBackend neighbour_backend = NeighbourBackend::linked_cells;
@@ -130,6 +134,9 @@ struct SolverOptions {
   TimeStepOptions time_step;
   std::optional<TimeBinOptions> time_bins;  // local time stepping (leapfrog, continuity, h fixed or by (26))
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
+  // The candidates' cutoff beyond the pairs' (skinned_lists.hpp), a fraction of it; 0: a search
+  // every step.
+  double neighbour_skin = default_neighbour_skin;
   PairData pair_data = PairData::store;  // the pairs' kernel values: once by the search, or by every pass
   Domain domain;
   EscapePolicy escaped = EscapePolicy::stop;
@@ -186,6 +193,10 @@ class Solver final : private StepServices {
   std::size_t particle_evaluations() const { return particle_evaluations_; }
   // Particles split and groups merged so far.
   std::size_t split_count() const { return split_count_; }
+  // Neighbour searches since the solver was made (a resumed run's since it resumed): with a skin,
+  // fewer than the steps.
+  std::size_t searches() const { return searches_; }
+  double neighbour_skin() const { return skinned_ ? skinned_->skin() : 0.0; }
   std::size_t merge_count() const { return merge_count_; }
   // Fluid particles gone so far: into an outlet (drained), or escaped under EscapePolicy::remove,
   // and their mass.
@@ -216,7 +227,7 @@ class Solver final : private StepServices {
   template <class K>
   void assemble(const K& kernel);
   void build_neighbours(bool pilot = false);
-  void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed);
+  void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed, double support);
   StepReport step_in_bins(double max_dt);
   void check_state() const;
   template <class K>
@@ -255,6 +266,9 @@ class Solver final : private StepServices {
   NeighbourList neighbours_;          // of every particle, from the last full search
   NeighbourList listed_neighbours_;   // time bins: of the particles a sub-step evaluates
   BoundaryLists boundary_lists_;
+  // neighbour_skin: the lists filtered from candidates_, AKDE's pilot lists from pilot_candidates_
+  std::optional<SkinnedLists> skinned_, pilot_skinned_;
+  NeighbourList candidates_, pilot_candidates_;
   const NeighbourList* evaluated_ = &neighbours_;  // the lists the passes and the shift run over
   ParticleSteps particle_steps_;      // time bins: each particle's own step
   CellGrid sort_grid_;
@@ -263,7 +277,7 @@ class Solver final : private StepServices {
   std::size_t steps_ = 0, sub_steps_ = 0, particle_evaluations_ = 0;
   bool sorted_this_step_ = true;  // the initial evaluation does not sort; step() does, every sort_interval steps
   std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
-  std::size_t split_count_ = 0, merge_count_ = 0;
+  std::size_t split_count_ = 0, merge_count_ = 0, searches_ = 0;
   long double drained_mass_ = 0.0, escaped_mass_ = 0.0;  // wide, as the diagnostics' fluid mass
   StepProfile profile_;
 };
