@@ -36,7 +36,7 @@ for k in "${!runs[@]}"; do
         python3 - "$f" "$work/new/$k/$name" <<'PY' || { echo "differs: ${args[0]} run $k: summary.json"; differ=1; }
 import json, sys
 timing = {"wall_seconds", "cpu_seconds", "neighbour_searches", "neighbour_skin", "particle_steps_per_second", "threads", "time_shares", "steps_on_one_thread",
-          "steps_on_all_threads", "checkpoints", "resumed_at"}
+          "steps_on_all_threads", "thread_changes", "checkpoints", "resumed_at"}
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 for s in (a, b):
     for key in timing: s.pop(key, None)

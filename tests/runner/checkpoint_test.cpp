@@ -76,7 +76,7 @@ class Resume : public ::testing::TestWithParam<Case> {
     EXPECT_NEAR(b["resumed_at"][0].asDouble(), GetParam().pause_at, 0.002);
     for (Json::Value* s : {&a, &b})
       for (const char* timing : {"wall_seconds", "cpu_seconds", "particle_steps_per_second", "threads", "resumed_at", "checkpoints", "neighbour_searches",
-                                 "time_shares", "steps_on_one_thread", "steps_on_all_threads"})
+                                 "time_shares", "steps_on_one_thread", "steps_on_all_threads", "thread_changes"})
         s->removeMember(timing);
     EXPECT_EQ(a.toStyledString(), b.toStyledString());
     EXPECT_FALSE(fs::exists(resumed / checkpoint_file));  // a finished run has nothing to resume

@@ -260,7 +260,7 @@ TEST(RunEstimate, CountsAndRefusals) {
     ADD_FAILURE() << "2e10 particles accepted";
   } catch (const SceneError& error) {
     const std::string what = error.what();
-    EXPECT_NE(what.find("'dp': the run would need about 1.8e+04 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("'dp': the run would need about 1.91e+04 GB"), std::string::npos) << what;
     EXPECT_NE(what.find("resolution = 1e5 = 100000 (--set)"), std::string::npos) << what;
   }
 }

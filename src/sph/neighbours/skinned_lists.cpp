@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include "sph/particles/buffer.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -55,18 +56,24 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
   const double lx = periodicity_.lx, ly = periodicity_.ly;
   const bool periodic = lx > 0.0 || ly > 0.0;
   const std::size_t n = candidates.size();
-  out.first = candidates.first;
+  out.first.resize(n);
   out.count.resize(n);
-  out.indices.resize(candidates.slot_count());
+  resize_with_headroom(out.indices, candidates.pair_count());
   out.listed.clear();
 #pragma omp parallel if (n >= min_particles_for_threads)
   {
     const auto [begin, end] = candidates.share(static_cast<std::size_t>(omp_get_thread_num()),
                                                static_cast<std::size_t>(omp_get_num_threads()));
+    // Each thread's lists one after another from where its particles' candidates would start if
+    // they were laid out in order: the lists stay as compact as a search's (spread out over the
+    // candidates' slots, the passes' reads of them and of their kernel values missed the caches).
+    const std::size_t block = begin / NeighbourList::block;  // the pairs before it: its work less its particles
+    std::size_t slot = candidates.work_before_block[block] - block * NeighbourList::block;
+    for (std::size_t i = block * NeighbourList::block; i < begin; ++i) slot += candidates.count[i];
     for (std::size_t i = begin; i < end; ++i) {
       const double xi = in.x[i], yi = in.y[i], hi = in.h[i];
       const std::uint32_t* from = candidates.indices.data() + candidates.first[i];
-      std::uint32_t* to = out.indices.data() + out.first[i];
+      std::uint32_t* to = out.indices.data() + slot;
       std::uint32_t kept = 0;
       if (periodic) {
         for (std::uint32_t k = 0; k < candidates.count[i]; ++k) {
@@ -81,7 +88,9 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
           kept += within_support(xi - in.x[j], yi - in.y[j], hi, in.h[j], in.support);
         }
       }
+      out.first[i] = slot;
       out.count[i] = kept;
+      slot += kept;
     }
   }
   out.count_pairs();

@@ -29,7 +29,8 @@ class SkinnedLists {
   bool hold(const SearchInput& in, std::span<const std::uint64_t> ids) const;
   // Records the state a search of the candidates was made on.
   void searched(const SearchInput& in, std::span<const std::uint64_t> ids);
-  // `out`: the pairs of `candidates` within `in`'s cutoff, in the candidates' order and slots.
+  // `out`: the pairs of `candidates` within `in`'s cutoff, in the candidates' order; `candidates`
+  // as a search leaves them (count_pairs done).
   void filter(const SearchInput& in, const NeighbourList& candidates, NeighbourList& out) const;
 
  private:

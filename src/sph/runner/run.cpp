@@ -191,6 +191,12 @@ void summarise_run(const Scene& scene, const Solver& solver, const ParticleStore
   if (governor.steps_on_one() > 0 && threads > 1) {  // the governor ran some steps on one thread
     s["steps_on_one_thread"] = static_cast<Json::UInt64>(governor.steps_on_one());
     s["steps_on_all_threads"] = static_cast<Json::UInt64>(governor.steps_on_allowed());
+    for (const ThreadGovernor::Change& c : governor.changes()) {  // this process's, as its timing
+      Json::Value change;
+      change["seconds"] = c.seconds;
+      change["threads"] = c.threads;
+      s["thread_changes"].append(change);
+    }
   }
   s["particle_steps_per_second"] = wall_seconds > 0.0 ? record.particle_steps() / wall_seconds : 0.0;
   s["kernel"] = std::string(kernel_name(scene.solver.kernel));

@@ -45,7 +45,10 @@ void ThreadGovernor::after_step(double seconds, std::size_t particles) {
   trying_ = false;
   steps_since_trial_ = 0;
   const bool change = trial_cost < settled_cost_;
-  if (change) settled_ = current_;
+  if (change) {
+    settled_ = current_;
+    changes_.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(), settled_});
+  }
   interval_ = change ? shortest_interval : std::min(2 * interval_, longest_interval);
   use(settled_);
 }

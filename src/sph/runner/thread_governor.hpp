@@ -8,6 +8,7 @@
 // mean, not the median, since a busy machine costs in the few steps that wait a whole time slice. Results do not depend on
 // it: the solver is bitwise the same on any thread count.
 
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -24,6 +25,12 @@ class ThreadGovernor {
   // Steps run on one thread and on the allowed count.
   std::size_t steps_on_one() const { return steps_on_one_; }
   std::size_t steps_on_allowed() const { return steps_on_allowed_; }
+  // Each change of the settled count: when (seconds since the governor was made) and to what.
+  struct Change {
+    double seconds;
+    int threads;
+  };
+  const std::vector<Change>& changes() const { return changes_; }
 
  private:
   static constexpr std::size_t window = 24;          // steps measured on each count (the first dropped)
@@ -42,6 +49,8 @@ class ThreadGovernor {
   double settled_cost_ = 0.0;
   std::vector<double> seconds_, particles_;  // of the window's steps
   std::size_t steps_on_one_ = 0, steps_on_allowed_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::vector<Change> changes_;
 };
 
 }  // namespace sph

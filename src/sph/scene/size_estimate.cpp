@@ -23,10 +23,12 @@ namespace {
 // pi (reach / dp)^2 neighbours: fitted to the peak RSS of the plain dam break at 10^6 particles
 // with the Wendland and the Gaussian kernels (docs/reports/performance.md#peak-memory).
 constexpr double bytes_per_particle = 310.0, bytes_per_neighbour = 3.5, bytes_per_stored_column = 8.0;
-// Lists kept with a skin (neighbour_skin): the candidates, (1 + skin)^2 as many as the neighbours
-// at 4 B and a sixteenth of headroom, their first slot and count (12 B), and the positions, h and
-// ids they were searched at (32 B); AKDE keeps its pilot lists' too.
-constexpr double bytes_per_candidate = 4.25, bytes_per_kept_particle = 44.0;
+// Lists kept with a skin (neighbour_skin): the positions, h and ids the candidates were searched
+// at and their first slot and count (44 B), and 6.1 B a candidate ((1 + skin)^2 as many as the
+// neighbours): their index with the search's headroom, and the room the filtered lists take in
+// their order. Fitted to the 230 B a particle more that skin 0.2 took at 10^6
+// (docs/reports/performance.md#neighbour-lists-kept-with-a-skin); AKDE keeps its pilot lists' too.
+constexpr double bytes_per_candidate = 6.1, bytes_per_kept_particle = 44.0;
 // A VTK frame, zlib-compressed, with a margin over the default dam break's.
 constexpr double vtk_bytes_per_particle = 100.0;
 constexpr double picture_bytes = 150e3, movie_frame_bytes = 30e3, row_bytes = 1e3;

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include "sph/particles/buffer.hpp"
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
@@ -43,18 +44,18 @@ void BoundaryLists::complete(const ParticleStore& s, NeighbourList& list) {
 #pragma omp single
     parts = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t begin = n * part / parts, end = n * (part + 1) / parts;
-    std::size_t pairs = 0;
-    for (std::size_t i = begin; i < end; ++i) pairs += list.count[i];
     std::vector<std::uint64_t>& found = found_[part];
-    if (found.size() < pairs) found.resize(pairs);
     // Every pair written, the count advanced for a boundary neighbour: no branch to mispredict on
-    // the few pairs that are boundary ones.
+    // the few pairs that are boundary ones. The buffer holds the finds and one list more, not
+    // every pair (that was 160 B a particle at 10^6).
     std::size_t count = 0;
-    for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t i = begin; i < end; ++i) {
+      if (found.size() < count + list.count[i]) found.resize(2 * (count + list.count[i]));
       for (const std::uint32_t j : list.of(i)) {
         found[count] = std::uint64_t{j} << 32 | i;
         count += s.kind[j] != ParticleKind::fluid;
       }
+    }
     found_count_[part] = count;
   }
   // The boundary lists after the search's slots: counted, laid out, filled.
@@ -67,7 +68,7 @@ void BoundaryLists::complete(const ParticleStore& s, NeighbourList& list) {
     slot += list.count[j];
     list.count[j] = 0;
   }
-  list.indices.resize(slot);
+  resize_with_headroom(list.indices, slot);
   for (std::size_t t = 0; t < parts; ++t)
     for (std::size_t k = 0; k < found_count_[t]; ++k) {
       const std::uint64_t f = found_[t][k];
