@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The thread governor against competing processes: the default dam break to t = 0.6 s on up to 2
-# threads, with COMPETITORS CPU-bound processes started START seconds after the run and stopped
-# LENGTH seconds later; the same with the threads fixed at 2 and at 1. Prints each run's wall time and,
+# threads, with COMPETITORS CPU-bound processes at niceness NICE (below 0, as root: ahead of the run
+# whenever they want a core) started START seconds after the run and stopped LENGTH seconds later;
+# the same with the threads fixed at 2 and at 1. Prints each run's wall time and,
 # for the governed run, when it settled on one thread and when back on two (summary.json's
 # thread_changes, seconds from the run's start; the competitor's times beside them). Run it with
 # nothing else running (about 2 minutes).
-#   bench/governor.sh [BUILD_DIR] [START] [LENGTH] [COMPETITORS]   (defaults: build 8 16 1)
+#   bench/governor.sh [BUILD_DIR] [START] [LENGTH] [COMPETITORS] [NICE]   (defaults: build 8 16 1 0)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build="${1:-build}" start="${2:-8}" length="${3:-16}" competitors="${4:-1}"
+build="${1:-build}" start="${2:-8}" length="${3:-16}" competitors="${4:-1}" niceness="${5:-0}"
 cmake --build "$build" --target sph -j "$(nproc)" > /dev/null
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -20,7 +21,7 @@ for mode in governed fixed-2 fixed-1; do
   esac
   pids=()
   for _ in $(seq "$competitors"); do
-    (sleep "$start" && timeout "$length" sh -c 'while :; do :; done') &
+    (sleep "$start" && exec nice -n "$niceness" timeout "$length" sh -c 'while :; do :; done') &
     pids+=($!)
   done
   "$build/apps/sph/sph" run dam_break "${threads[@]}" --set end_time=0.6 --set vtk=off --set 'pictures=[]' \
