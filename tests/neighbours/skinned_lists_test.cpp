@@ -78,6 +78,13 @@ void expect_fresh_lists(Periodicity periodic) {
     EXPECT_TRUE(filtered == fresh) << "step " << step;
     EXPECT_GT(fresh.pair_count(), 10 * s.x.size());
     EXPECT_LT(fresh.pair_count(), candidates.pair_count());
+    // Some particles' lists alone (local time stepping's sub-steps), the others' empty.
+    std::vector<std::uint8_t> listed(s.x.size(), 0);
+    for (std::size_t i = step; i < listed.size(); i += 3) listed[i] = 1;
+    const SearchInput some{s.x, s.y, s.h, support, listed};
+    kept.filter(some, candidates, filtered);
+    search->build(some, fresh);
+    EXPECT_TRUE(filtered == fresh && filtered.listed == listed) << "step " << step << ", some listed";
   }
   State moved = s;  // one particle just past its half of the skin from where it was searched
   moved.x[1234] = at_search.x[1234] + 1.01 * reach;

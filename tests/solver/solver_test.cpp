@@ -229,7 +229,8 @@ TEST(Solver, StoredAndRecomputedPairsGiveBitwiseTheSameRun) {
 
 // Lists kept with a skin are the lists of a search every step (skinned_lists.hpp), so the runs
 // are bitwise identical: through re-sorts (which renumber the particles), AKDE's growing h and
-// pilot lists, splitting, and a periodic scene; and the skin saves most of the searches.
+// pilot lists, splitting, the sub-steps of time bins (which list some particles), and a periodic
+// scene; and the skin saves most of the searches.
 TEST(Solver, ListsKeptWithASkinGiveBitwiseTheSameRun) {
   auto run = [](std::string_view yaml, std::vector<std::string> sets, const char* skin, std::size_t& searches) {
     sets.push_back(std::string("neighbour_skin=") + skin);
@@ -259,6 +260,17 @@ TEST(Solver, ListsKeptWithASkinGiveBitwiseTheSameRun) {
       EXPECT_LT(3 * kept, every_step) << name;  // fixed h: a list lasts several steps
     }
   }
+  // Time bins: the sub-steps filter the coarse step's candidates for the particles they list.
+  ParticleStore binned[2];
+  for (const int skinned : {0, 1}) {
+    BuiltScene built = random_blob({"integrator=leapfrog", "refinement.zones=[{rectangle: [0, 0, 0.15, 0.2]}]",
+                                    "refinement.transition=4", "time_bins=on", skinned ? "neighbour_skin=0.2" : "neighbour_skin=0"});
+    Solver solver(built.particles, built.solver);
+    for (int k = 0; k < 100; ++k) solver.step();
+    EXPECT_GT(solver.sub_steps(), solver.steps()) << "two bins or more were used";
+    binned[skinned] = built.particles;
+  }
+  EXPECT_TRUE(binned[0].x == binned[1].x && binned[0].vx == binned[1].vx && binned[0].rho == binned[1].rho) << "time bins";
 }
 
 // The step loop allocates nothing once its buffers have grown (the first steps and the first sort

@@ -59,7 +59,7 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
   out.first.resize(n);
   out.count.resize(n);
   resize_with_headroom(out.indices, candidates.pair_count());
-  out.listed.clear();
+  out.listed.assign(in.listed.begin(), in.listed.end());
 #pragma omp parallel if (n >= min_particles_for_threads)
   {
     const auto [begin, end] = candidates.share(static_cast<std::size_t>(omp_get_thread_num()),
@@ -71,6 +71,11 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
     std::size_t slot = candidates.work_before_block[block] - block * NeighbourList::block;
     for (std::size_t i = block * NeighbourList::block; i < begin; ++i) slot += candidates.count[i];
     for (std::size_t i = begin; i < end; ++i) {
+      out.first[i] = slot;
+      if (!in.lists(i)) {
+        out.count[i] = 0;
+        continue;
+      }
       const double xi = in.x[i], yi = in.y[i], hi = in.h[i];
       const std::uint32_t* from = candidates.indices.data() + candidates.first[i];
       std::uint32_t* to = out.indices.data() + slot;
@@ -88,7 +93,6 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
           kept += within_support(xi - in.x[j], yi - in.y[j], hi, in.h[j], in.support);
         }
       }
-      out.first[i] = slot;
       out.count[i] = kept;
       slot += kept;
     }

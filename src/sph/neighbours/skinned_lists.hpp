@@ -29,8 +29,9 @@ class SkinnedLists {
   bool hold(const SearchInput& in, std::span<const std::uint64_t> ids) const;
   // Records the state a search of the candidates was made on.
   void searched(const SearchInput& in, std::span<const std::uint64_t> ids);
-  // `out`: the pairs of `candidates` within `in`'s cutoff, in the candidates' order; `candidates`
-  // as a search leaves them (count_pairs done).
+  // `out`: the pairs of `candidates` within `in`'s cutoff, in the candidates' order, for the
+  // particles `in` lists (the others' lists empty, as a search leaves them); `candidates` as a
+  // search of every particle leaves them (count_pairs done).
   void filter(const SearchInput& in, const NeighbourList& candidates, NeighbourList& out) const;
 
  private:

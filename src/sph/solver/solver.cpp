@@ -405,17 +405,20 @@ std::vector<std::string> Solver::pass_names() const {
   return names;
 }
 
-void Solver::build_neighbours(bool pilot) {
-  if (!skinned_) return build_neighbours(neighbours_, pilot, {}, support_);
-  // AKDE's pilot lists (of h0) and the lists of h are kept apart.
+void Solver::build_neighbours(bool pilot) { build_neighbours(neighbours_, pilot, {}); }
+
+void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed) {
+  if (!skinned_) return build_neighbours(list, pilot, listed, support_);
+  // AKDE's pilot lists (of h0) and the lists of h are kept apart; the candidates are every
+  // particle's, whichever a sub-step of the time bins lists.
   SkinnedLists& kept = pilot ? *pilot_skinned_ : *skinned_;
   NeighbourList& candidates = pilot ? pilot_candidates_ : candidates_;
-  const SearchInput now{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_};
+  const SearchInput now{store_.x, store_.y, pilot ? store_.h0 : store_.h, support_, listed};
   if (!kept.hold(now, store_.id)) {  // a NaN position holds nothing: the search names it
     build_neighbours(candidates, pilot, {}, kept.candidate_support(support_));
     kept.searched(now, store_.id);
   }
-  kept.filter(now, candidates, neighbours_);
+  kept.filter(now, candidates, list);
 }
 
 void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed, double support) {
@@ -457,7 +460,7 @@ void Solver::search(bool pilot) {
 }
 
 void Solver::search_listed(std::span<const std::uint8_t> listed) {
-  profile_.time(StepProfile::neighbours, [&] { build_neighbours(listed_neighbours_, false, listed, support_); });
+  profile_.time(StepProfile::neighbours, [&] { build_neighbours(listed_neighbours_, false, listed); });
   profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, listed_neighbours_, pair_columns_); });
   evaluated_ = &listed_neighbours_;
 }

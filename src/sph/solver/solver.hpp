@@ -227,6 +227,9 @@ class Solver final : private StepServices {
   template <class K>
   void assemble(const K& kernel);
   void build_neighbours(bool pilot = false);
+  // The lists of the `listed` particles (empty: every particle's), kept with the skin if there is
+  // one; the last form searches with this support.
+  void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed);
   void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed, double support);
   StepReport step_in_bins(double max_dt);
   void check_state() const;
