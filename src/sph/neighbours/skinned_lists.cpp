@@ -1,10 +1,9 @@
 #include "sph/neighbours/skinned_lists.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
-#include <omp.h>
 
 #include "sph/particles/buffer.hpp"
 #include "sph/particles/parallel.hpp"
@@ -65,8 +64,8 @@ void SkinnedLists::filter(const SearchInput& in, const NeighbourList& candidates
     const auto [begin, end] = candidates.share(static_cast<std::size_t>(omp_get_thread_num()),
                                                static_cast<std::size_t>(omp_get_num_threads()));
     // Each thread's lists one after another from where its particles' candidates would start if
-    // they were laid out in order: the lists stay as compact as a search's (spread out over the
-    // candidates' slots, the passes' reads of them and of their kernel values missed the caches).
+    // they were laid out in order: as compact as a search's. Spread over the candidates' slots,
+    // the passes' reads of the lists and of their kernel values would miss the caches.
     const std::size_t block = begin / NeighbourList::block;  // the pairs before it: its work less its particles
     std::size_t slot = candidates.work_before_block[block] - block * NeighbourList::block;
     for (std::size_t i = block * NeighbourList::block; i < begin; ++i) slot += candidates.count[i];

@@ -47,7 +47,7 @@ void BoundaryLists::complete(const ParticleStore& s, NeighbourList& list) {
     std::vector<std::uint64_t>& found = found_[part];
     // Every pair written, the count advanced for a boundary neighbour: no branch to mispredict on
     // the few pairs that are boundary ones. The buffer holds the finds and one list more, not
-    // every pair (that was 160 B a particle at 10^6).
+    // every pair (8 B a pair, as much as the rest of the lists).
     std::size_t count = 0;
     for (std::size_t i = begin; i < end; ++i) {
       if (found.size() < count + list.count[i]) found.resize(2 * (count + list.count[i]));

@@ -422,10 +422,10 @@ void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const s
 }
 
 void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed, double support) {
-  // Only summation density (18) reads a pair of two boundary particles (boundary_lists.hpp). In a
-  // dam break they were a third of the pairs, and the walls 38 % of the particles searched, most
-  // of them above the water. A search for some particles (time bins) keeps every particle's
-  // fluid neighbours, listed or not, so it searches its own and drops the boundary pairs.
+  // Only summation density (18) reads a pair of two boundary particles (boundary_lists.hpp), so the
+  // search lists the fluid and the walls take the fluid that lists them: a tank's walls stand
+  // mostly above the water. A search for some particles (time bins) keeps every particle's fluid
+  // neighbours, listed or not, so it searches its own and drops the boundary pairs.
   const bool boundaries_from_fluid = options_.density != DensityForm::summation && listed.empty();
   if (boundaries_from_fluid) listed = boundary_lists_.fluid(store_);
   ++searches_;

@@ -111,7 +111,8 @@ enum class ViscousForm { stress, morris };
 ViscousForm parse_viscous_form(std::string_view name);
 std::string_view to_string(ViscousForm form);
 
-// The skin of the default dam break's fastest runs (0.1 - 0.3 ran alike: performance.md).
+// The skin of the default dam break's fastest runs (0.1 - 0.3 ran alike:
+// docs/reports/performance.md#neighbour-lists-kept-with-a-skin).
 inline constexpr double default_neighbour_skin = 0.2;
 
 struct SolverOptions {
@@ -193,11 +194,11 @@ class Solver final : private StepServices {
   std::size_t particle_evaluations() const { return particle_evaluations_; }
   // Particles split and groups merged so far.
   std::size_t split_count() const { return split_count_; }
+  std::size_t merge_count() const { return merge_count_; }
   // Neighbour searches since the solver was made (a resumed run's since it resumed): with a skin,
   // fewer than the steps.
   std::size_t searches() const { return searches_; }
   double neighbour_skin() const { return skinned_ ? skinned_->skin() : 0.0; }
-  std::size_t merge_count() const { return merge_count_; }
   // Fluid particles gone so far: into an outlet (drained), or escaped under EscapePolicy::remove,
   // and their mass.
   std::size_t removed_at_outlets() const { return removed_at_outlets_; }
