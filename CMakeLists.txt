@@ -11,6 +11,7 @@ endif()
 option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPH_BUILD_TESTS "Build the unit tests" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(SPH_MPI "Build the distributed run over MPI processes (OpenMPI, Zoltan): mpirun -np N sph run SCENE" OFF)
 option(SPH_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 if(SPH_BUILD_FUZZERS)
   # Every source instrumented for the fuzzer's coverage and checked by the sanitizers.

@@ -28,6 +28,15 @@ sph_require(yaml-cpp_FOUND libyaml-cpp-dev)
 find_package(CLI11 QUIET CONFIG)
 sph_require(CLI11_FOUND libcli11-dev)
 
+if(SPH_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  sph_require(MPI_CXX_FOUND libopenmpi-dev)
+  # The library itself, not Debian's CMake target, which also asks for libptscotch-dev's files.
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+  find_library(ZOLTAN_LIBRARY trilinos_zoltan)
+  sph_require(ZOLTAN_LIBRARY libtrilinos-zoltan-dev)
+endif()
+
 if(SPH_BUILD_TESTS)
   find_package(GTest QUIET)
   sph_require(GTest_FOUND libgtest-dev)

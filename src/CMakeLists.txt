@@ -3,6 +3,7 @@ add_library(sph2d
   sph/particles/particle_store.cpp
   sph/particles/cell_grid.cpp
   sph/particles/spatial_sort.cpp
+  sph/particles/particle_transfer.cpp
   sph/kernels/kernels.cpp
   sph/neighbours/neighbour_search.cpp
   sph/neighbours/brute_force.cpp
@@ -21,6 +22,7 @@ add_library(sph2d
   sph/refinement/split_error.cpp
   sph/solver/boundary_lists.cpp
   sph/solver/solver.cpp
+  sph/solver/distribution.cpp
   sph/boundary/open_boundaries.cpp
   sph/boundary/walls.cpp
   sph/geometry/shapes.cpp
@@ -69,3 +71,12 @@ target_include_directories(sph2d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph2d
   PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen JsonCpp::JsonCpp yaml-cpp
   PRIVATE sph_warnings ${VTK_LIBRARIES} GIF::GIF)
+
+# The distributed run (solver/distribution.hpp over MPI, the partition by Zoltan): only with
+# SPH_MPI, so that the serial library needs neither.
+if(SPH_MPI)
+  add_library(sph2d_mpi sph/distributed/zoltan_partition.cpp sph/distributed/mpi_distribution.cpp)
+  target_include_directories(sph2d_mpi SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(sph2d_mpi PUBLIC sph2d MPI::MPI_CXX PRIVATE sph_warnings ${ZOLTAN_LIBRARY})
+  target_compile_definitions(sph2d_mpi PUBLIC SPH_WITH_MPI)
+endif()

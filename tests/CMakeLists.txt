@@ -36,3 +36,16 @@ set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_WAIT
 # label out); ctest --test-dir build -L validation, or scripts/validate.sh.
 add_test(NAME validation COMMAND ${PROJECT_SOURCE_DIR}/scripts/validate.sh ${PROJECT_SOURCE_DIR}/out/validation)
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 14400)
+
+# The run over MPI processes against the serial run, at 1 to 4 processes (more than the cores:
+# --oversubscribe), one thread each.
+if(SPH_MPI)
+  add_executable(distributed_test distributed/distributed_test.cpp)
+  target_link_libraries(distributed_test PRIVATE sph2d_mpi sph_warnings GTest::gtest)
+  foreach(np 1 2 3 4)
+    add_test(NAME distributed_np${np}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe $<TARGET_FILE:distributed_test>)
+    set_tests_properties(distributed_np${np} PROPERTIES LABELS unit TIMEOUT 900 PROCESSORS ${np}
+      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()

@@ -1,2 +1,5 @@
 add_executable(sph main.cpp)
 target_link_libraries(sph PRIVATE sph2d sph_warnings CLI11::CLI11)
+if(SPH_MPI)
+  target_link_libraries(sph PRIVATE sph2d_mpi)
+endif()

@@ -12,6 +12,7 @@
 //   sph split-error --kernel K [--out DIR]
 //   sph study SCENE --sweep key=v1,v2 [--sweep ...] [--set key=value ...] [--error PATH ...] [--repeats K] [--out DIR]
 //   sph study STUDY.yaml                (docs/studies/: a study described in a file)
+//   mpirun -np N sph run SCENE ...      (a build with SPH_MPI: the run over N processes)
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -22,6 +23,8 @@
 #include <charconv>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,8 +40,54 @@
 #include "sph/runner/study.hpp"
 #include "sph/scene/builtin_scenes.hpp"
 #include "sph/scene/key_reference.hpp"
+#include "sph/solver/distribution.hpp"
+#ifdef SPH_WITH_MPI
+#include <mpi.h>
+
+#include "sph/distributed/mpi_distribution.hpp"
+#endif
 
 namespace {
+
+// The processes mpirun started, in a build with MPI; otherwise, and when this process was started
+// alone, just this one: MPI is not even initialised, so the serial run is untouched.
+class Processes {
+ public:
+#ifdef SPH_WITH_MPI
+  Processes(int& argc, char**& argv) {
+    if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE") && !std::getenv("PMIX_RANK")) return;
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);  // OpenMP threads, MPI from the main one
+    initialised_ = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size > 1) distribution_ = std::make_unique<sph::MpiDistribution>(MPI_COMM_WORLD);
+  }
+  ~Processes() {
+    distribution_.reset();  // Zoltan's state, before MPI ends
+    if (initialised_) MPI_Finalize();
+  }
+  [[noreturn]] void abort(int code) {
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::exit(code);
+  }
+#else
+  Processes(int&, char**&) {}
+  [[noreturn]] void abort(int code) { std::exit(code); }
+#endif
+  Processes(const Processes&) = delete;
+  Processes& operator=(const Processes&) = delete;
+  sph::Distribution* distribution() { return distribution_.get(); }
+  bool many() const { return distribution_ != nullptr; }
+  bool first() const { return rank_ == 0; }
+  int rank() const { return rank_; }
+
+ private:
+  bool initialised_ = false;
+  int rank_ = 0;
+  std::unique_ptr<sph::Distribution> distribution_;
+};
 
 std::atomic<bool> stop_requested{false};
 std::atomic<int> stop_signal{0};
@@ -58,21 +107,31 @@ struct RunFlags {
   double checkpoint_every = 0.0, stop_at = std::numeric_limits<double>::infinity();
 };
 
-// Runs (or, with `resume`, continues) the scene into `dir` and reports; returns the exit code.
-int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlags& flags, sph::io::Checkpoint* resume) {
+// Runs (or, with `resume`, continues) the scene into `dir` and reports; returns the exit code. Over
+// several processes the first writes and reports, and the others only step.
+int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlags& flags, sph::io::Checkpoint* resume,
+        Processes& processes) {
   if (flags.threads > 0) omp_set_num_threads(flags.threads);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
-  if (!flags.quiet)
-    std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads\n", scene.name.c_str(), scene.source.c_str(), dir.c_str(),
-                 omp_get_max_threads());
-  sph::RunOptions options{dir, true, !flags.quiet, &stop_requested, flags.disk_budget, flags.overwrite};
+  const bool reports = processes.first();
+  if (!flags.quiet && reports)
+    std::fprintf(stderr, "sph: %s (%s) -> %s, %d threads%s\n", scene.name.c_str(), scene.source.c_str(), dir.c_str(),
+                 omp_get_max_threads(),
+                 processes.many() ? (" a process, " + std::to_string(processes.distribution()->size()) + " processes").c_str() : "");
+  sph::RunOptions options{dir, reports, !flags.quiet && reports, &stop_requested, flags.disk_budget, flags.overwrite};
   options.checkpoint_every = flags.checkpoint_every;
   options.stop_at = flags.stop_at;
   options.resume = resume;
   options.adapt_threads = !flags.fixed_threads;
+  options.distribution = processes.distribution();
   const sph::RunResult result = sph::run_scene(scene, options);
+  if (result.failed_alone) {  // the others wait for this one in a step
+    std::fprintf(stderr, "sph: process %d stopped: %s\n", processes.rank(), result.diagnosis.c_str());
+    processes.abort(1);
+  }
+  if (!reports) return result.paused || result.diagnosis.empty() ? 0 : result.interrupted ? 128 + SIGINT : 3;
   const Json::Value& s = result.summary;
   std::fprintf(stderr, "sph: %s: %llu fluid + %llu wall particles, %llu steps to t = %.4g s in %.1f s (%.3g particle-steps/s)\n",
                result.paused ? "paused" : result.interrupted ? "interrupted" : result.output_failed ? "OUTPUT FAILED" : !result.diagnosis.empty() ? "UNSTABLE"
@@ -113,7 +172,7 @@ int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlag
     std::fprintf(stderr, "sph: time: %s\n", line.c_str());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
-  if (result.interrupted) std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());
+  if (result.interrupted && !processes.many()) std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());
   // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
   // Interrupted: 128 + the signal, as a shell reports it (130 for Ctrl-C, 143 for SIGTERM).
   if (result.paused) return 0;
@@ -125,6 +184,7 @@ int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlag
 }  // namespace
 
 int main(int argc, char** argv) {
+  Processes processes(argc, argv);
   CLI::App app{"sph2d: weakly-compressible SPH for free-surface flows (2D)"};
   app.require_subcommand(1);
 
@@ -223,17 +283,18 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     flags.disk_budget = disk_budget_gb * 1e9;
+    if (processes.many() && !*run_cmd) throw std::invalid_argument("only sph run runs over processes; start the others alone");
     if (*run_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
-      return run(parsed, output_dir(out, parsed), flags, nullptr);
+      return run(parsed, output_dir(out, parsed), flags, nullptr, processes);
     }
     if (*resume_cmd) {
       sph::Resumable r = sph::read_checkpoint(resume_dir);
       const sph::Scene parsed = sph::parse_scene(r.scene_yaml, r.scene_source);
       if (resume_cmd->count("--checkpoint-every") == 0) flags.checkpoint_every = r.checkpoint_every;
       if (!flags.quiet) std::fprintf(stderr, "sph: resuming at t = %.6g s\n", r.time);
-      return run(parsed, resume_dir, flags, &r.checkpoint);
+      return run(parsed, resume_dir, flags, &r.checkpoint, processes);
     }
     if (*check_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
@@ -303,18 +364,25 @@ int main(int argc, char** argv) {
       std::fwrite(s->yaml.data(), 1, s->yaml.size(), stdout);
       return 0;
     }
-  } catch (const sph::SceneError& e) {
-    std::fprintf(stderr, "sph: scene error: %s\n", e.what());
+  } catch (const sph::SceneError& e) {  // every process reads the same scene: the first says it
+    if (processes.first()) std::fprintf(stderr, "sph: scene error: %s\n", e.what());
     return 2;
   } catch (const sph::io::ArchiveError& e) {
     std::fprintf(stderr, "sph: cannot resume: %s\n", e.what());
+    if (processes.many()) processes.abort(2);
     return 2;
-  } catch (const sph::OutputFolderError& e) {
+  } catch (const sph::OutputFolderError& e) {  // the first process's folder: the others would wait for it
     std::fprintf(stderr, "sph: %s\n", e.what());
+    if (processes.many()) processes.abort(2);
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sph: error: %s\n", e.what());
-    return 1;
+    if (!processes.many()) {
+      std::fprintf(stderr, "sph: error: %s\n", e.what());
+      return 1;
+    }
+    // It may be this process's alone (its particles), and the others would wait for it.
+    std::fprintf(stderr, "sph: error on process %d: %s\n", processes.rank(), e.what());
+    processes.abort(1);
   }
   return 0;
 }

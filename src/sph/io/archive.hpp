@@ -164,6 +164,7 @@ class Checkpoint {
   // The part to save into (created), or, read from a file, to load from (ArchiveError when the
   // file has no such part).
   Archive& part(const std::string& name);
+  bool has_part(const std::string& name) const { return parts_.contains(name); }
 
  private:
   bool loading_ = false;

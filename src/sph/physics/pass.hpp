@@ -18,6 +18,8 @@ class Pass {
   virtual void run(ParticleStore& store, const NeighbourList& neighbours) = 0;
   // The kernel columns the pass reads from its pairs; the search keeps what their union needs.
   virtual PairColumns columns() const { return {}; }
+  // Whether it reads its neighbours' values (a pair pass), or only the particle's own.
+  virtual bool reads_neighbours() const { return true; }
 };
 
 }  // namespace sph

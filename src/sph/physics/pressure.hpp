@@ -12,6 +12,7 @@ class PressurePass final : public Pass {
  public:
   explicit PressurePass(TaitEquationOfState eos) : eos_(eos) {}
   std::string_view name() const override { return "tait_pressure"; }
+  bool reads_neighbours() const override { return false; }
   void run(ParticleStore& s, const NeighbourList&) override {
     parallel_for_particles(s.size(), [&](std::size_t i) { s.p[i] = eos_.pressure(s.rho[i]); });
   }

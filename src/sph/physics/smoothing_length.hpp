@@ -40,6 +40,7 @@ class DensitySmoothingLengthPass final : public Pass {
   std::string_view name() const override {
     return form_ == SmoothingLengthForm::density ? "smoothing_length_from_density" : "smoothing_length_from_mass";
   }
+  bool reads_neighbours() const override { return false; }
   void run(ParticleStore& s, const NeighbourList&) override {
     parallel_for_particles(s.size(), [&](std::size_t i) {
       if (s.kind[i] != ParticleKind::fluid) return;
@@ -87,6 +88,7 @@ class AkdeSmoothingLengthPass final : public Pass {
  public:
   AkdeSmoothingLengthPass(double k, double eps, const std::vector<double>& pilot) : k_(k), eps_(eps), pilot_(pilot) {}
   std::string_view name() const override { return "akde_smoothing_length"; }
+  bool reads_neighbours() const override { return false; }  // the pilot density (and its mean over all particles)
   void run(ParticleStore& s, const NeighbourList&) override {
     const std::size_t n = s.size();
     // The geometric mean, summed in index order: the same on any number of threads.

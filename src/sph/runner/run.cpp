@@ -23,6 +23,7 @@
 #include "sph/runner/run_record.hpp"
 #include "sph/runner/thread_governor.hpp"
 #include "sph/scene/size_estimate.hpp"
+#include "sph/solver/distribution.hpp"
 
 namespace sph {
 
@@ -129,6 +130,7 @@ struct RunClock {
 
 constexpr const char* particles_part = "particles";
 constexpr const char* solver_part = "solver";
+constexpr const char* processes_part = "processes";
 
 // The measures' options: the fluid's density and gravity, the walls a fluid particle must not be
 // behind, the periodic axes, the pairing and void criteria.
@@ -276,9 +278,23 @@ class Run {
     outputs_ = make_outputs(scene, store_, probe_.get(), options.write_files, options.progress, clock_.session_start, *solver_);
     std::vector<CheckpointPart> parts = checkpoint_parts();
     if (resumed_) restore(parts);
-    if (options.write_files) add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time());
+    if (options.write_files || distribution_)  // every process of a distributed run takes part in a checkpoint
+      add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time(), [this] { gather(); });
     open_files();
   }
+
+  // One step: the solver's, or every process's share of it.
+  StepReport step(double max_dt) {
+    gathered_ = false;
+    return distribution_ ? distribution_->step(*solver_, local_, max_dt) : solver_->step(max_dt);
+  }
+  // After a failure of this process alone (its output): the summary says what it last gathered.
+  void failed_alone() {
+    alone_ = true;
+    result_.failed_alone = distribution_ != nullptr;
+  }
+  // Whether the loop ends here: in a distributed run, as the first process says.
+  bool all_agree(bool leave) const { return distribution_ ? distribution_->first_says(leave) : leave; }
 
   Solver& solver() { return *solver_; }
   const ParticleStore& store() const { return store_; }
@@ -296,6 +312,7 @@ class Run {
     if (schedule_.is_output(solver_->time())) at_output_time();
     else if (schedule_.is_probe_time(solver_->time()))
       clock_.output([&] {
+        gather();
         for (const auto& o : outputs_.list) o->sample(view_);
       });
     draw_pictures();
@@ -314,13 +331,16 @@ class Run {
   }
   void draw_pictures() {
     clock_.output([&] {
-      for (const double t : schedule_.pictures_due(solver_->time()))
+      for (const double t : schedule_.pictures_due(solver_->time())) {
+        gather();
         for (const auto& o : outputs_.list) o->picture(view_, t);
+      }
     });
   }
   // The row of this moment, judged, and written by every output.
   void record_row() {
-    Row row{solver_->time(), solver_->steps(), record_.last_dt(), record_.last_limit(), measure_flow(store_, solver_->neighbours(), measures_),
+    gather();
+    Row row{solver_->time(), solver_->steps(), record_.last_dt(), record_.last_limit(), measure_flow(store_, neighbours(), measures_),
             solver_->removed_at_outlets() + solver_->removed_escaped(), solver_->drained_mass(), solver_->escaped_mass(), solver_->inflow_mass(),
             probe_ ? probe_->measure(store_, solver_->time()) : std::vector<double>{}};
     for (const std::string& said : record_.add(std::move(row), scene_.stability, energy_judged_))
@@ -343,7 +363,9 @@ class Run {
   // stated in it. A run that reached its end has nothing to resume; any other keeps its checkpoint.
   void finish(const ThreadGovernor& governor, int threads) {
     Json::Value& s = result_.summary;
+    gather();
     summarise_run(scene_, *solver_, store_, record_, clock_, governor, threads, fluid_count_, wall_count_, result_, s);
+    if (distribution_) distribution_->summarise(s);
     const bool write_files = files_ && !result_.output_failed;
     try {
       if (write_files) folder_->check_intact();
@@ -372,18 +394,21 @@ class Run {
            Resumable{{}, scene_.effective_yaml, scene_.source, options_.checkpoint_every, solver_->time()}.persist(a);
          }},
         {particles_part, [this](io::Archive& a) { store_.persist(a); }},
-        {solver_part, [this](io::Archive& a) { solver_->persist(a); }},
+        {solver_part, [this](io::Archive& a) { solver_->persist(a); }}};
+    if (distribution_) parts.push_back({processes_part, [this](io::Archive& a) { distribution_->persist(a); }});
+    parts.insert(parts.end(), {
         {"run", [this](io::Archive& a) { record_.persist(a); }},
         {"timing", [this](io::Archive& a) { clock_.persist(a, solver_->profile()); }},
-        {"schedule", [this](io::Archive& a) { schedule_.persist(a); }}};
+        {"schedule", [this](io::Archive& a) { schedule_.persist(a); }}});
     for (const auto& o : outputs_.list)
       if (!o->part().empty()) parts.push_back({o->part(), [&o = *o](io::Archive& a) { o.persist(a); }});
     return parts;
   }
-  static constexpr std::size_t parts_restored_as_built = 3;
+  // The scene, the particles, the solver and, distributed, the processes' part.
+  std::size_t parts_restored_as_built() const { return distribution_ ? 4 : 3; }
 
   void restore(const std::vector<CheckpointPart>& parts) {
-    for (std::size_t k = parts_restored_as_built; k < parts.size(); ++k) parts[k].persist(resumed_->part(std::string(parts[k].name)));
+    for (std::size_t k = parts_restored_as_built(); k < parts.size(); ++k) parts[k].persist(resumed_->part(std::string(parts[k].name)));
     const double t = solver_->time();
     if (!(t >= 0.0 && t <= scene_.end_time + 1e-9 * scene_.output.interval))
       resumed_->part(solver_part).refuse("the time " + std::to_string(t) + " s, outside this scene's run to " + std::to_string(scene_.end_time) + " s");
@@ -416,10 +441,28 @@ class Run {
   }
   // The solver of the built particles, or of those the checkpoint holds.
   std::unique_ptr<Solver> start_solver() {
+    if (distribution_) return start_distributed();
     if (!resumed_) return std::make_unique<Solver>(store_, built_.solver);
     restore_particles(store_, resumed_->part(particles_part));
     return std::make_unique<Solver>(store_, built_.solver, resumed_->part(solver_part));
   }
+  // This process's share of the particles and its solver.
+  std::unique_ptr<Solver> start_distributed() {
+    if (!resumed_) return start_distributed_solver(*distribution_, store_, local_, built_.solver);
+    if (!resumed_->has_part(processes_part))
+      throw io::ArchiveError("the checkpoint is of a run of one process: resume it with one (sph resume, without mpirun)");
+    restore_particles(store_, resumed_->part(particles_part));
+    return resume_distributed_solver(*distribution_, store_, local_, built_.solver, resumed_->part(processes_part),
+                                     resumed_->part(solver_part));
+  }
+  // The processes' particles gathered into store_, once a step, for the outputs and measures.
+  void gather() {
+    if (!distribution_ || gathered_ || alone_) return;
+    distribution_->gather(local_, store_);
+    search_neighbours(store_, built_.solver, gathered_neighbours_);
+    gathered_ = true;
+  }
+  const NeighbourList& neighbours() const { return distribution_ ? gathered_neighbours_ : solver_->neighbours(); }
   // A summary that says only how the run stands, until the full one replaces it at the end.
   void write_status(const char* status, const std::string& diagnosis) {
     Json::Value summary;
@@ -437,6 +480,12 @@ class Run {
   BuiltScene built_ = build(scene_, options_);
   ParticleStore& store_ = built_.particles;
   const std::size_t fluid_count_ = store_.count(ParticleKind::fluid), wall_count_ = store_.count(ParticleKind::wall);
+  // A distributed run: store_ holds the gathered particles, local_ this process's share and halo.
+  Distribution* const distribution_ = options_.distribution && options_.distribution->size() > 1 ? options_.distribution : nullptr;
+  ParticleStore local_;
+  NeighbourList gathered_neighbours_;
+  bool gathered_ = false;
+  bool alone_ = false;  // this process failed on its own: the others wait in a step, so nothing is gathered
   const std::unique_ptr<Solver> solver_ = start_solver();
   const std::unique_ptr<AnalysisProbe> probe_ = make_analysis_probe(scene_);
   const FlowMeasureOptions measures_ = flow_measure_options(scene_);
@@ -465,29 +514,24 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       if (run.stopped_unstable()) result.diagnosis = "unstable at the start: " + run.record().verdict()->describe();
       if (run.analysis_done()) result.ended_by = *run.analysis_done();
     }
-    while (!run.stopped_unstable() && !run.analysis_done() && !run.reached_end()) {
-      if (options.stop_requested && options.stop_requested->load()) {
+    while (!run.all_agree(run.stopped_unstable() || run.analysis_done() || run.reached_end())) {
+      if (run.all_agree(options.stop_requested && options.stop_requested->load())) {
         run.stop(false);
         break;
       }
       const Clock::time_point step_start = Clock::now();
-      const StepReport step = run.solver().step(run.next_output() - run.solver().time());
+      const StepReport step = run.step(run.next_output() - run.solver().time());
       governor.after_step(std::chrono::duration<double>(Clock::now() - step_start).count(), run.store().size());
       run.after_step(step);
-      if (run.analysis_done()) {
-        result.ended_by = *run.analysis_done();
-        break;
+      // Every process leaves the loop where the first does (its measures decide).
+      if (!run.all_agree(run.analysis_done() || run.stopped_unstable() || run.reached_end() || run.solver().time() >= options.stop_at)) {
+        run.outputs_step();
+        continue;
       }
-      if (run.stopped_unstable()) {
-        result.diagnosis = "unstable: " + run.record().verdict()->describe();
-        break;
-      }
-      if (run.reached_end()) break;  // done: no checkpoint to resume from
-      if (run.solver().time() >= options.stop_at) {
-        run.stop(true);
-        break;
-      }
-      run.outputs_step();
+      if (run.analysis_done()) result.ended_by = *run.analysis_done();
+      else if (run.stopped_unstable()) result.diagnosis = "unstable: " + run.record().verdict()->describe();
+      else if (!run.reached_end()) run.stop(true);  // paused at stop_at
+      break;
     }
   } catch (const SimulationError& e) {
     result.stable = false;
@@ -500,10 +544,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   } catch (const std::runtime_error& e) {  // the writers' errors: the disk full, the folder gone
     result.output_failed = true;
     result.diagnosis = std::string("output failed: ") + e.what();
+    run.failed_alone();
   } catch (const std::bad_alloc&) {  // what was written stays, and the summary says why it ends here
     result.diagnosis = "out of memory at t = " + std::to_string(run.solver().time()) + " s (" + std::to_string(run.store().size()) + " particles)";
+    run.failed_alone();
   } catch (const std::exception& e) {  // a bug: stop with what was written, and say so
     result.diagnosis = std::string("internal error (please report it): ") + e.what();
+    run.failed_alone();
   }
   omp_set_num_threads(allowed_threads);  // the caller's setting, whatever the governor chose last
   run.finish(governor, allowed_threads);

@@ -23,6 +23,8 @@
 
 namespace sph {
 
+class Distribution;
+
 struct RunOptions {
   std::filesystem::path out_dir;
   bool write_files = true;  // false: run and measure only (smoke tests)
@@ -42,6 +44,10 @@ struct RunOptions {
   // Use fewer of the OpenMP threads when fewer run the steps faster (a busy machine:
   // thread_governor.hpp); false: always all of them (scaling measurements).
   bool adapt_threads = true;
+  // A run over processes (mpirun: solver/distribution.hpp): each steps its share, every one
+  // measures the gathered particles, and only the first writes (give the others write_files
+  // false). None, or one process: the serial run.
+  Distribution* distribution = nullptr;
 };
 
 struct RunResult {
@@ -49,6 +55,9 @@ struct RunResult {
   bool interrupted = false;  // by a signal, or paused
   bool paused = false;       // at stop_at, to be resumed
   bool output_failed = false;  // a file could not be written (the diagnosis says which)
+  // A distributed run's process failed on its own (its output, its memory): the others wait for
+  // it in a step, and the caller ends them (MPI_Abort) once this one has written its summary.
+  bool failed_alone = false;
   std::string diagnosis;  // why the run stopped early, failing; empty when it reached end_time
   std::string ended_by;   // why it ended before end_time having shown what its analysis asks for
   Json::Value summary;    // what summary.json holds

@@ -156,9 +156,10 @@ class ProgressLine final : public RunOutput {
 
 }  // namespace
 
-CheckpointWriter::CheckpointWriter(std::vector<CheckpointPart> parts, double every, double now)
+CheckpointWriter::CheckpointWriter(std::vector<CheckpointPart> parts, double every, double now, std::function<void()> before_write)
     : parts_(std::move(parts)), every_(every),
-      due_(every > 0.0 ? (std::floor(now / every + 1e-9) + 1.0) * every : std::numeric_limits<double>::infinity()) {}
+      due_(every > 0.0 ? (std::floor(now / every + 1e-9) + 1.0) * every : std::numeric_limits<double>::infinity()),
+      before_write_(std::move(before_write)) {}
 
 void CheckpointWriter::step(const RunView& run) {
   const double t = run.solver.time();
@@ -168,6 +169,8 @@ void CheckpointWriter::step(const RunView& run) {
 }
 
 void CheckpointWriter::write() {
+  if (before_write_) before_write_();
+  if (!files_) return;  // another process of a distributed run
   const Clock::time_point began = Clock::now();
   io::Checkpoint c;
   for (const CheckpointPart& part : parts_) part.persist(c.part(std::string(part.name)));
@@ -196,8 +199,9 @@ RunOutputs make_outputs(const Scene& scene, const ParticleStore& store, Analysis
   return outputs;
 }
 
-void add_checkpoint(RunOutputs& outputs, std::vector<CheckpointPart> parts, double every, double now) {
-  auto checkpoint = std::make_unique<CheckpointWriter>(std::move(parts), every, now);
+void add_checkpoint(RunOutputs& outputs, std::vector<CheckpointPart> parts, double every, double now,
+                    std::function<void()> before_write) {
+  auto checkpoint = std::make_unique<CheckpointWriter>(std::move(parts), every, now, std::move(before_write));
   outputs.checkpoint = checkpoint.get();
   outputs.list.push_back(std::move(checkpoint));
 }

@@ -25,7 +25,9 @@ struct CheckpointPart {
 // run asks (an interrupt, a pause).
 class CheckpointWriter final : public RunOutput {
  public:
-  CheckpointWriter(std::vector<CheckpointPart> parts, double every, double now);
+  // `before_write` readies the parts (a distributed run gathers its particles): it is called on
+  // every process of one, where only the first, which has the files, writes.
+  CheckpointWriter(std::vector<CheckpointPart> parts, double every, double now, std::function<void()> before_write = {});
   void start(io::OutputDirectory* files, bool) override { files_ = files; }
   void step(const RunView& run) override;
   void write();
@@ -34,6 +36,7 @@ class CheckpointWriter final : public RunOutput {
  private:
   std::vector<CheckpointPart> parts_;
   double every_, due_;
+  std::function<void()> before_write_;
   io::OutputDirectory* files_ = nullptr;
   std::size_t written_ = 0;
   double seconds_ = 0.0;
@@ -51,6 +54,7 @@ struct RunOutputs {
 // writing files) is added by add_checkpoint, once every part is known.
 RunOutputs make_outputs(const Scene& scene, const ParticleStore& store, AnalysisProbe* probe, bool write_files, bool progress,
                         std::chrono::steady_clock::time_point session_start, const Solver& solver);
-void add_checkpoint(RunOutputs& outputs, std::vector<CheckpointPart> parts, double every, double now);
+void add_checkpoint(RunOutputs& outputs, std::vector<CheckpointPart> parts, double every, double now,
+                    std::function<void()> before_write = {});
 
 }  // namespace sph

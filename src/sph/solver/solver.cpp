@@ -395,6 +395,21 @@ std::vector<std::string> Solver::stage_names() const {
   return names;
 }
 
+std::size_t Solver::halo_depth() const {
+  std::size_t traversals = 0;
+  for (const Stage& stage : scheme_.stages()) {
+    if (stage.kind == StageKind::shift) ++traversals;
+    if (stage.kind != StageKind::evaluate) continue;
+    for (const auto& pass : groups_[static_cast<std::size_t>(stage.group)]) traversals += pass->reads_neighbours() ? 1 : 0;
+  }
+  return traversals + 1;
+}
+
+void search_neighbours(const ParticleStore& store, const SolverOptions& options, NeighbourList& list) {
+  make_search(options)->build(SearchInput{store.x, store.y, store.h, kernel_support(options.kernel), {}}, list);
+  if (options.density != DensityForm::summation) drop_boundary_pairs(store, list);
+}
+
 std::vector<std::string> Solver::pass_names() const {
   std::vector<std::string> names;
   for (std::size_t g = 0; g < groups_.size(); ++g)

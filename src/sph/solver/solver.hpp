@@ -164,6 +164,11 @@ struct StepReport {
   TimeStepLimit limit;
 };
 
+// The lists a step's search gives the particles of `store` (a boundary particle's holding only its
+// fluid neighbours unless the density is by summation): for measures of a store no solver steps
+// (a distributed run's gathered particles).
+void search_neighbours(const ParticleStore& store, const SolverOptions& options, NeighbourList& list);
+
 class Solver final : private StepServices {
  public:
   // Assembles the scheme and the passes and evaluates the initial state (the rates the first step
@@ -218,6 +223,10 @@ class Solver final : private StepServices {
   std::vector<std::string> stage_names() const;
   std::vector<std::string> pass_names() const;
   std::string_view integrator_name() const { return scheme_.name(); }
+  // How many supports deep a process's halo must be (distribution.hpp): a step's traversals of the
+  // pairs run one after another, each reading its neighbours' results of the one before, so a
+  // particle's step reads values from that many supports away; one more for what moves in a step.
+  std::size_t halo_depth() const;
   std::string_view neighbour_search_name() const { return search_->name(); }
   // The wall time of each part of the steps so far (a resumed run restores its earlier sessions').
   StepProfile& profile() { return profile_; }

@@ -1,0 +1,306 @@
+#include "sph/distributed/mpi_distribution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "sph/particles/particle_transfer.hpp"
+#include "sph/particles/spatial_sort.hpp"
+#include "sph/time/time_step.hpp"
+
+namespace sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What a particle costs a step, against a fluid particle: what its pairs cost. A wall's pairs are
+// its fluid neighbours alone (solver/boundary_lists.hpp): near the water about a quarter of a
+// fluid particle's, above it none. At one spacing the fluid particles cost alike.
+double cost(ParticleKind kind) { return kind == ParticleKind::fluid ? 1.0 : 0.25; }
+
+double max_h(const ParticleStore& s, std::size_t count) {
+  double h = 0.0;
+  for (std::size_t i = 0; i < count; ++i) h = std::max(h, s.h[i]);
+  return h;
+}
+
+}  // namespace
+
+MpiDistribution::MpiDistribution(MPI_Comm comm) : comm_(comm) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+  partition_ = std::make_unique<ZoltanPartition>(comm_);
+}
+
+void MpiDistribution::refuse_unsupported(const SolverOptions& o) const {
+  std::string what;
+  const auto refuse = [&](bool asked, const char* feature) {
+    if (asked) what += (what.empty() ? "" : ", ") + std::string(feature);
+  };
+  refuse(o.refinement.has_value(), "refinement (a split particle's new ids must be unique over the processes)");
+  refuse(!o.outlets.empty(), "outlets");
+  refuse(!o.openings.empty(), "openings");
+  refuse(o.time_bins.has_value(), "time_bins");
+  refuse(o.escaped == EscapePolicy::remove, "escaped: remove");
+  refuse(o.smoothing_length.form == SmoothingLengthForm::akde, "smoothing_length: akde (its mean over every particle)");
+  if (!what.empty())
+    throw std::invalid_argument("this scene asks for what does not run over processes yet: " + what + "; run it with one process");
+}
+
+void MpiDistribution::distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options,
+                                 std::size_t halo_depth) {
+  take_options(options);
+  halo_depth_ = halo_depth;
+  local = ParticleStore{};
+  enable_fields_of(global, local);
+  local.set_next_id(global.next_id());
+  // Every process holds every particle: each hands its slice to the first cut.
+  const std::size_t n = global.size();
+  const std::size_t begin = n * static_cast<std::size_t>(rank_) / static_cast<std::size_t>(size_),
+                    end = n * static_cast<std::size_t>(rank_ + 1) / static_cast<std::size_t>(size_);
+  std::vector<std::uint32_t> slice(end - begin);
+  std::iota(slice.begin(), slice.end(), static_cast<std::uint32_t>(begin));
+  std::vector<std::byte> bytes;
+  pack_particles(global, slice, bytes);
+  append_packed(local, bytes);
+  owned_ = local.size();
+  cut(local);
+  migrate(local);
+  sort_owned(local, 0);
+  make_halo(local);
+}
+
+void MpiDistribution::sort_owned(ParticleStore& local, std::size_t steps) {
+  // When the serial solver sorts: before the steps it starts at multiples of sort_interval.
+  if (sort_interval_ <= 0 || steps % static_cast<std::size_t>(sort_interval_) != 0 || owned_ == 0) return;
+  const double h_min = *std::min_element(local.h.begin(), local.h.begin() + static_cast<std::ptrdiff_t>(owned_));
+  sort_by_cell(local, support_ * h_min, sort_grid_);
+}
+
+void MpiDistribution::take_options(const SolverOptions& options) {
+  options_ = options;
+  support_ = kernel_support(options.kernel);
+  sort_interval_ = options.sort_interval;
+}
+
+void MpiDistribution::persist(io::Archive& a) {
+  a.section("processes");
+  std::uint64_t processes = static_cast<std::uint64_t>(size_);
+  std::vector<ZoltanPartition::Region> regions = partition_->regions();
+  a(processes, gathered_counts_, regions, halo_depth_, rebalances_);
+}
+
+void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) {
+  take_options(options);
+  a.section("processes");
+  std::uint64_t processes = 0;
+  std::vector<ZoltanPartition::Region> regions;
+  a(processes, gathered_counts_, regions, halo_depth_, rebalances_);
+  if (processes != static_cast<std::uint64_t>(size_))
+    a.refuse("a run of " + std::to_string(processes) + " processes, resumed with " + std::to_string(size_) +
+             " (resume it with as many: its particles are held in their processes' order)");
+  const std::uint64_t held = std::accumulate(gathered_counts_.begin(), gathered_counts_.end(), std::uint64_t{0});
+  if (gathered_counts_.size() != processes || regions.size() != processes || held != global.size() || halo_depth_ == 0 ||
+      halo_depth_ > 64)
+    a.refuse(std::to_string(gathered_counts_.size()) + " processes' counts of " + std::to_string(held) + " particles for " +
+             std::to_string(global.size()) + ", " + std::to_string(regions.size()) + " regions, a halo " +
+             std::to_string(halo_depth_) + " supports deep");
+  partition_->set_regions(std::move(regions));
+  const std::uint64_t begin = std::accumulate(gathered_counts_.begin(), gathered_counts_.begin() + rank_, std::uint64_t{0});
+  std::vector<std::uint32_t> mine(gathered_counts_[static_cast<std::size_t>(rank_)]);
+  std::iota(mine.begin(), mine.end(), static_cast<std::uint32_t>(begin));
+  local = ParticleStore{};
+  enable_fields_of(global, local);
+  local.set_next_id(global.next_id());
+  std::vector<std::byte> bytes;
+  pack_particles(global, mine, bytes);
+  append_packed(local, bytes);
+  owned_ = local.size();
+  make_halo(local);
+}
+
+void MpiDistribution::cut(const ParticleStore& local) {
+  std::vector<float> weights(owned_);
+  for (std::size_t i = 0; i < owned_; ++i) weights[i] = static_cast<float>(cost(local.kind[i]));
+  partition_->cut(std::span(local.x).first(owned_), std::span(local.y).first(owned_), weights);
+  ++rebalances_;
+}
+
+void MpiDistribution::migrate(ParticleStore& local) {
+  std::vector<std::vector<std::uint32_t>> leaving(static_cast<std::size_t>(size_));
+  flags_.assign(local.size(), 0);
+  for (std::size_t i = 0; i < owned_; ++i) {
+    const int owner = partition_->owner(local.x[i], local.y[i]);
+    if (owner == rank_) continue;
+    leaving[static_cast<std::size_t>(owner)].push_back(static_cast<std::uint32_t>(i));
+    flags_[i] = 1;
+  }
+  std::vector<std::vector<std::byte>> outgoing(static_cast<std::size_t>(size_));
+  for (int r = 0; r < size_; ++r)
+    if (r != rank_) pack_particles(local, leaving[static_cast<std::size_t>(r)], outgoing[static_cast<std::size_t>(r)]);
+  local.remove_if_flagged(flags_);
+  const std::size_t arrived = append_packed(local, all_to_all(outgoing));
+  if (exchanges_ > 0) migrated_in_ += arrived;
+  owned_ = local.size();
+}
+
+void MpiDistribution::make_halo(ParticleStore& local) {
+  double h = max_h(local, owned_);
+  MPI_Allreduce(MPI_IN_PLACE, &h, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  const double width = static_cast<double>(halo_depth_) * support_ * h;
+  const Domain& d = options_.domain;
+  const double lx = d.periodic_x ? d.x_max - d.x_min : 0.0, ly = d.periodic_y ? d.y_max - d.y_min : 0.0;
+  std::vector<std::vector<std::uint32_t>> copies(static_cast<std::size_t>(size_));
+  std::vector<int> meeting;
+  std::vector<std::size_t> last_sent(static_cast<std::size_t>(size_), owned_);  // a particle goes once to each process
+  for (std::size_t i = 0; i < owned_; ++i) {
+    // The box and, across a periodic axis, its images that reach into the domain.
+    for (const double sx : {0.0, lx, -lx}) {
+      const double x = local.x[i] + sx;
+      if (sx != 0.0 && (lx == 0.0 || x - width > d.x_max || x + width < d.x_min)) continue;
+      for (const double sy : {0.0, ly, -ly}) {
+        const double y = local.y[i] + sy;
+        if (sy != 0.0 && (ly == 0.0 || y - width > d.y_max || y + width < d.y_min)) continue;
+        partition_->processes_meeting(x - width, y - width, x + width, y + width, meeting);
+        for (const int r : meeting) {
+          std::size_t& last = last_sent[static_cast<std::size_t>(r)];
+          if (r == rank_ || last == i) continue;
+          last = i;
+          copies[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+  }
+  std::vector<std::vector<std::byte>> outgoing(static_cast<std::size_t>(size_));
+  for (int r = 0; r < size_; ++r)
+    if (r != rank_) pack_particles(local, copies[static_cast<std::size_t>(r)], outgoing[static_cast<std::size_t>(r)]);
+  append_packed(local, all_to_all(outgoing));
+  halo_fraction_sum_ += owned_ > 0 ? static_cast<double>(local.size() - owned_) / static_cast<double>(owned_) : 0.0;
+  ++exchanges_;
+}
+
+void MpiDistribution::drop_halo(ParticleStore& local) {
+  flags_.assign(local.size(), 0);
+  std::fill(flags_.begin() + static_cast<std::ptrdiff_t>(owned_), flags_.end(), 1);
+  local.remove_if_flagged(flags_);
+}
+
+void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports) {
+  halo_depth_ = supports;
+  drop_halo(local);
+  make_halo(local);
+}
+
+void MpiDistribution::exchange(ParticleStore& local, std::size_t steps) {
+  drop_halo(local);
+  double weight = 0.0;
+  for (std::size_t i = 0; i < owned_; ++i) weight += cost(local.kind[i]);
+  double load[2] = {weight, weight};  // the largest, and the sum
+  MPI_Allreduce(MPI_IN_PLACE, &load[0], 1, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &load[1], 1, MPI_DOUBLE, MPI_SUM, comm_);
+  imbalance_ = load[1] > 0.0 ? load[0] * size_ / load[1] : 1.0;
+  if (imbalance_ > rebalance_threshold) cut(local);
+  migrate(local);
+  sort_owned(local, steps);
+  make_halo(local);
+}
+
+StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double max_dt) {
+  // The step every process takes: the smallest any asks for (min is exact, so it is the serial
+  // run's), its limit the first such process's.
+  const SolverOptions& o = solver.options();
+  const TimeStepChoice mine = choose_time_step(local, o.time_step, o.eos);
+  std::vector<double> dts(static_cast<std::size_t>(size_));
+  std::vector<int> limits(static_cast<std::size_t>(size_));
+  const int my_limit = static_cast<int>(mine.limit);
+  MPI_Allgather(&mine.dt, 1, MPI_DOUBLE, dts.data(), 1, MPI_DOUBLE, comm_);
+  MPI_Allgather(&my_limit, 1, MPI_INT, limits.data(), 1, MPI_INT, comm_);
+  const std::size_t first = static_cast<std::size_t>(std::min_element(dts.begin(), dts.end()) - dts.begin());
+  StepReport report{dts[first], static_cast<TimeStepLimit>(limits[first])};
+  if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
+  std::string failure;
+  try {
+    solver.step(report.dt);
+  } catch (const SimulationError& e) {
+    failure = e.what();
+  }
+  agree_on_failure(failure);
+  const Clock::time_point began = Clock::now();
+  exchange(local, solver.steps());
+  exchange_seconds_ += std::chrono::duration<double>(Clock::now() - began).count();
+  return report;
+}
+
+void MpiDistribution::agree_on_failure(const std::string& failure) {
+  int failed = failure.empty() ? size_ : rank_;  // the first failing process speaks
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, comm_);
+  if (failed == size_) return;
+  int length = static_cast<int>(failure.size());
+  MPI_Bcast(&length, 1, MPI_INT, failed, comm_);
+  std::string message = failure;
+  message.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(message.data(), length, MPI_CHAR, failed, comm_);
+  throw SimulationError(message + " (on process " + std::to_string(failed) + " of " + std::to_string(size_) + ")");
+}
+
+void MpiDistribution::gather(const ParticleStore& local, ParticleStore& global) {
+  std::vector<std::uint32_t> own(owned_);
+  std::iota(own.begin(), own.end(), 0u);
+  std::vector<std::byte> mine;
+  pack_particles(local, own, mine);
+  int length = static_cast<int>(mine.size());
+  std::vector<int> lengths(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, comm_);
+  std::exclusive_scan(lengths.begin(), lengths.end(), offsets.begin(), 0);
+  std::vector<std::byte> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  MPI_Allgatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE, comm_);
+  global = ParticleStore{};
+  enable_fields_of(local, global);
+  append_packed(global, all);
+  global.set_next_id(local.next_id());
+  std::uint64_t count = owned_;
+  gathered_counts_.resize(static_cast<std::size_t>(size_));
+  MPI_Allgather(&count, 1, MPI_UINT64_T, gathered_counts_.data(), 1, MPI_UINT64_T, comm_);
+}
+
+std::vector<std::byte> MpiDistribution::all_to_all(const std::vector<std::vector<std::byte>>& outgoing) {
+  const auto n = static_cast<std::size_t>(size_);
+  std::vector<int> send_counts(n), send_offsets(n), receive_counts(n), receive_offsets(n);
+  for (std::size_t r = 0; r < n; ++r) send_counts[r] = static_cast<int>(outgoing[r].size());
+  std::exclusive_scan(send_counts.begin(), send_counts.end(), send_offsets.begin(), 0);
+  MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm_);
+  std::exclusive_scan(receive_counts.begin(), receive_counts.end(), receive_offsets.begin(), 0);
+  std::vector<std::byte> sent(static_cast<std::size_t>(send_offsets.back() + send_counts.back()));
+  for (std::size_t r = 0; r < n; ++r) std::copy(outgoing[r].begin(), outgoing[r].end(), sent.begin() + send_offsets[r]);
+  std::vector<std::byte> received(static_cast<std::size_t>(receive_offsets.back() + receive_counts.back()));
+  MPI_Alltoallv(sent.data(), send_counts.data(), send_offsets.data(), MPI_BYTE, received.data(), receive_counts.data(),
+                receive_offsets.data(), MPI_BYTE, comm_);
+  return received;
+}
+
+bool MpiDistribution::first_says(bool value) {
+  int said = value ? 1 : 0;
+  MPI_Bcast(&said, 1, MPI_INT, 0, comm_);
+  return said != 0;
+}
+
+double MpiDistribution::sum(double value) {
+  MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return value;
+}
+
+void MpiDistribution::summarise(Json::Value& summary) const {
+  Json::Value& s = summary["processes"];
+  s["count"] = size_;
+  s["halo_depth_supports"] = static_cast<Json::UInt64>(halo_depth_);
+  s["halo_copies_per_own_particle"] = exchanges_ > 0 ? halo_fraction_sum_ / static_cast<double>(exchanges_) : 0.0;
+  s["last_imbalance"] = imbalance_;
+  s["cuts"] = static_cast<Json::UInt64>(rebalances_);
+  s["migrated_in_process_0"] = static_cast<Json::UInt64>(migrated_in_);
+  s["exchange_seconds_process_0"] = exchange_seconds_;
+}
+
+}  // namespace sph

@@ -1,0 +1,80 @@
+#pragma once
+// The Distribution (solver/distribution.hpp) over MPI processes. Each process holds its own
+// particles first, then its halo: copies of the other processes' particles within halo_depth
+// supports of the largest h of its region. A step is the serial solver's step on that store,
+// the redundant work on the halo standing in for one exchange per pass: the halo is sent once a
+// step, with every field, instead of the fields of each pass in turn. Its own particles' sums then
+// hold the serial run's pairs, in their local order (the same values to round-off).
+//
+// After a step the halo is dropped, particles that left the region (Zoltan's cuts decide) move to
+// their new process, the plane is cut anew when the heaviest process carries more than
+// `rebalance_threshold` times the mean, and the halo is made again.
+
+#include <mpi.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "sph/distributed/zoltan_partition.hpp"
+#include "sph/particles/cell_grid.hpp"
+#include "sph/solver/distribution.hpp"
+
+namespace sph {
+
+class MpiDistribution final : public Distribution {
+ public:
+  // A process's load against the mean above which the plane is cut anew.
+  static constexpr double rebalance_threshold = 1.1;
+
+  explicit MpiDistribution(MPI_Comm comm = MPI_COMM_WORLD);
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  void refuse_unsupported(const SolverOptions& options) const override;
+  void distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options, std::size_t halo_depth) override;
+  void set_halo_depth(ParticleStore& local, std::size_t supports) override;
+  StepReport step(Solver& solver, ParticleStore& local, double max_dt) override;
+  void gather(const ParticleStore& local, ParticleStore& global) override;
+  void persist(io::Archive& archive) override;
+  void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) override;
+  double sum(double value) override;
+  bool first_says(bool value) override;
+  void summarise(Json::Value& summary) const override;
+
+  // This process's own particles: local[0, owned()) (the rest is halo).
+  std::size_t owned() const { return owned_; }
+  // Particles that came to this process from another since the first distribution.
+  std::size_t migrated_in() const { return migrated_in_; }
+
+ private:
+  // The halo dropped, the leavers migrated, the plane cut anew if uneven, the halo made again.
+  void exchange(ParticleStore& local, std::size_t steps);
+  void drop_halo(ParticleStore& local);
+  void take_options(const SolverOptions& options);
+  // Re-sorts the own particles (no halo then) into cell order, every sort_interval steps.
+  void sort_owned(ParticleStore& local, std::size_t steps);
+  void cut(const ParticleStore& local);
+  void migrate(ParticleStore& local);
+  void make_halo(ParticleStore& local);
+  // Sends each process its bytes, returns what the others sent, in process order.
+  std::vector<std::byte> all_to_all(const std::vector<std::vector<std::byte>>& outgoing);
+  // One process's error, said on every process (SimulationError), or nothing.
+  void agree_on_failure(const std::string& failure);
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  std::unique_ptr<ZoltanPartition> partition_;
+  SolverOptions options_;
+  double support_ = 2.0;
+  std::size_t halo_depth_ = 1, owned_ = 0;
+  int sort_interval_ = 0;
+  CellGrid sort_grid_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<std::uint64_t> gathered_counts_;  // each process's own particles at the last gather
+  // What summary.json reports.
+  double exchange_seconds_ = 0.0, imbalance_ = 1.0;
+  std::size_t rebalances_ = 0, exchanges_ = 0, migrated_in_ = 0;
+  double halo_fraction_sum_ = 0.0;  // halo copies over own particles, summed over exchanges
+};
+
+}  // namespace sph

@@ -1,0 +1,66 @@
+#pragma once
+// A run split over processes. Each process steps its own particles and a halo of copies of its
+// neighbours' particles, deep enough that its own particles' step reads only values a serial
+// step would (Solver::halo_depth()). distributed/ implements it with MPI and Zoltan; a build
+// without MPI has none, and a run without one is the serial run.
+
+#include <json/value.h>
+
+#include <memory>
+
+#include "sph/io/archive.hpp"
+#include "sph/particles/particle_store.hpp"
+#include "sph/solver/solver.hpp"
+
+namespace sph {
+
+class Distribution {
+ public:
+  virtual ~Distribution() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // Throws std::invalid_argument naming what a scene asks for that does not run over processes yet.
+  virtual void refuse_unsupported(const SolverOptions& options) const = 0;
+  // Keeps in `local` this process's share of `global` (the same particles on every process) and
+  // a halo `halo_depth` supports of the largest h deep around it. The distribution re-sorts its
+  // own particles every options.sort_interval steps: the solver's sort (give it 0) would mix them
+  // with the halo.
+  virtual void distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options,
+                          std::size_t halo_depth) = 0;
+  // The halo's depth from now on, in supports (the solver's, once it is built); the halo is made
+  // again from the owners' values (the solver's initial evaluation of them).
+  virtual void set_halo_depth(ParticleStore& local, std::size_t supports) = 0;
+  // One step of every process's solver with the time step they agree on; then particles that left
+  // a process's region move to their new one, the partition is rebalanced when the load is uneven,
+  // and the halos are made anew. A SimulationError on any process is thrown on every one.
+  virtual StepReport step(Solver& solver, ParticleStore& local, double max_dt) = 0;
+  // Every process's own particles into `global`, on every process: the first process's, then the
+  // second's..., each in its own order (a checkpoint's particles, which resume() hands back).
+  virtual void gather(const ParticleStore& local, ParticleStore& global) = 0;
+  // A checkpoint's part, after a gather: how many particles each process holds, its region, the
+  // halo's depth. Loading it is resume()'s.
+  virtual void persist(io::Archive& archive) = 0;
+  // From a checkpoint of as many processes: `global` holds its particles (gathered), `part` its
+  // persist(); `local` becomes this process's share, in its order then, and its halo. Refuses
+  // (io::ArchiveError) a checkpoint of another number of processes.
+  virtual void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) = 0;
+  // The sum over processes (counters each process keeps of its own particles).
+  virtual double sum(double value) = 0;
+  // The first process's value, on every process: its decisions (stop here) are every process's.
+  virtual bool first_says(bool value) = 0;
+  // What summary.json says of the decomposition: processes, particles a process, halo and
+  // communication.
+  virtual void summarise(Json::Value& summary) const = 0;
+};
+
+// This process's solver of its share of `global`: `local` holds the share and a first halo deeper
+// than any scheme's for the solver's initial evaluation, then the halo the solver's step needs.
+// Throws std::invalid_argument for a scene that does not run over processes yet.
+std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
+                                                 const SolverOptions& options);
+// The same, continued from a checkpoint: `global` holds its gathered particles, `processes` the
+// distribution's part, `solver` the solver's.
+std::unique_ptr<Solver> resume_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
+                                                  const SolverOptions& options, io::Archive& processes, io::Archive& solver);
+
+}  // namespace sph

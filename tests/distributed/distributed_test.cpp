@@ -1,0 +1,253 @@
+// The run over MPI processes against the serial run (mpirun -np N distributed_test, N = 1 to 4):
+// the same particles after a few hundred steps, to round-off (the halo's sums run in each
+// process's own order), on the dam break, a periodic vortex and particles of mixed h; particles
+// migrate between processes; a halo one support shallower than the solver's is not enough; and
+// sph's run of a scene gives the serial run's numbers (at one process bitwise: it is the serial run).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <numeric>
+
+#include "sph/distributed/mpi_distribution.hpp"
+#include "sph/runner/run.hpp"
+#include "sph/scene/builtin_scenes.hpp"
+#include "sph/scene/scene.hpp"
+#include "sph/scene/scene_reader.hpp"
+
+namespace sph {
+namespace {
+
+int processes() {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+// Round-off of a few hundred steps, the sums in another order: at most 4e-13 here (1 to 4
+// processes); a missing pair or a stale neighbour is 1e-4 and more.
+constexpr double round_off = 1e-11;
+
+void order_by_id(ParticleStore& s) {
+  std::vector<std::uint32_t> order(s.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
+  s.reorder(order);
+}
+
+// How far apart two runs' particles are: positions in dp, velocities against the largest speed,
+// densities relative.
+struct Difference {
+  double position = 0.0, velocity = 0.0, density = 0.0;
+  bool same_particles = true;
+};
+
+Difference difference(ParticleStore a, ParticleStore b, double dp) {
+  order_by_id(a);
+  order_by_id(b);
+  Difference d;
+  d.same_particles = a.id == b.id;
+  if (!d.same_particles) return d;
+  double speed = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) speed = std::max(speed, std::hypot(a.vx[i], a.vy[i]));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    d.position = std::max(d.position, std::hypot(a.x[i] - b.x[i], a.y[i] - b.y[i]) / dp);
+    d.velocity = std::max(d.velocity, std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]) / speed);
+    d.density = std::max(d.density, std::abs(a.rho[i] - b.rho[i]) / a.rho[i]);
+  }
+  return d;
+}
+
+struct Case {
+  std::string_view yaml;
+  std::vector<std::string> sets;
+  int steps;
+  std::function<void(ParticleStore&)> adjust = {};  // of the built particles, before either run
+  std::size_t halo_depth = 0;                         // in supports; 0: the solver's
+};
+
+// The serial run and the distributed one, gathered, and their difference.
+Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr) {
+  const Scene scene = parse_scene(std::string(c.yaml), "scene", c.sets);
+  BuiltScene built = build_scene(scene);
+  if (c.adjust) c.adjust(built.particles);
+  const ParticleStore initial = built.particles;
+  Solver serial(built.particles, built.solver);
+  for (int k = 0; k < c.steps; ++k) serial.step();
+
+  MpiDistribution distribution(MPI_COMM_WORLD);
+  ParticleStore local;
+  const auto solver = start_distributed_solver(distribution, initial, local, built.solver);
+  if (c.halo_depth > 0) distribution.set_halo_depth(local, c.halo_depth);
+  for (int k = 0; k < c.steps; ++k) distribution.step(*solver, local, std::numeric_limits<double>::infinity());
+  if (c.halo_depth == 0) {
+    EXPECT_NEAR(solver->time(), serial.time(), round_off * serial.time());  // the agreed steps
+  }
+  ParticleStore gathered;
+  distribution.gather(local, gathered);
+  if (migrated) *migrated = static_cast<std::size_t>(distribution.sum(static_cast<double>(distribution.migrated_in())));
+  const Difference d = difference(built.particles, gathered, scene.dp);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("[ %d processes ] %s %s: positions %.3g dp, velocities %.3g of the largest, densities %.3g\n", processes(),
+                c.sets.empty() ? "" : c.sets.front().c_str(), c.halo_depth > 0 ? "(a shallower halo)" : "",
+                d.position, d.velocity, d.density);
+  return d;
+}
+
+std::string_view dam_break() { return find_builtin_scene("dam_break")->yaml; }
+
+// (At one process the distribution sorts at other moments than the solver: round-off too. A run
+// of one process is the serial run itself: RunOfASceneGivesTheSerialNumbers.)
+void expect_round_off(const Difference& d) {
+  EXPECT_TRUE(d.same_particles);
+  EXPECT_LT(d.position, round_off);
+  EXPECT_LT(d.velocity, round_off);
+  EXPECT_LT(d.density, round_off);
+}
+
+TEST(Distributed, DamBreakIsTheSerialRunToRoundOff) {
+  expect_round_off(serial_against_distributed({dam_break(), {"parameters.resolution=20"}, 300}));
+}
+
+TEST(Distributed, EveryMethodIsTheSerialRunToRoundOff) {
+  for (const char* method : {"shifting=on", "density_diffusion=on", "artificial_pressure=on", "repulsion.beta=1",
+                             "shepard_filter.interval=10", "wall_model=adami", "integrator=leapfrog"})
+    expect_round_off(serial_against_distributed({dam_break(), {method, "parameters.resolution=20", "viscosity=1e-3"}, 200}));
+}
+
+// The vortex carries particles across every cut and, periodic, across the box's edges.
+TEST(Distributed, PeriodicVortexIsTheSerialRunToRoundOffAsParticlesMigrate) {
+  std::size_t migrated = 0;
+  expect_round_off(serial_against_distributed({find_builtin_scene("taylor_green")->yaml, {"parameters.resolution=30"}, 150}, &migrated));
+  if (processes() > 1) {
+    EXPECT_GT(migrated, 50u) << "few particles crossed a cut: the test shows little migration";
+  }
+}
+
+// Particles of two smoothing lengths, the larger reaching further into the neighbour's region:
+// the halo is as deep as the largest support.
+TEST(Distributed, MixedSmoothingLengthsAreTheSerialRunToRoundOff) {
+  const auto mixed = [](ParticleStore& s) {
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.x[i] < 0.07) s.h[i] *= 1.4;
+  };
+  expect_round_off(serial_against_distributed({dam_break(), {"parameters.resolution=20"}, 200, mixed}));
+}
+
+// The halo's depth is what the step reads: a halo of one support, the pairs' reach, and the
+// particles near a cut read neighbours whose values are not the serial run's. (The solver's depth
+// counts every traversal and one more support for what moves; at two supports the difference is
+// already 1e-9 dp, the later traversals' errors being small.)
+TEST(Distributed, AHaloOfOneSupportIsNotEnough) {
+  if (processes() == 1) GTEST_SKIP() << "one process has no halo";
+  const Difference d = serial_against_distributed({dam_break(), {"parameters.resolution=20", "shifting=on"}, 200, {}, 1});
+  EXPECT_GT(std::max({d.position, d.velocity, d.density}), 1e-6);
+}
+
+// What a user runs: sph's run of the scene over the processes writes the serial run's numbers.
+TEST(Distributed, RunOfASceneGivesTheSerialNumbers) {
+  const Scene scene = parse_scene(std::string(dam_break()), "dam_break", {"parameters.resolution=20", "end_time=0.03"});
+  RunOptions options;
+  options.write_files = false;
+  options.progress = false;
+  options.adapt_threads = false;
+  const RunResult serial = run_scene(scene, options);
+  MpiDistribution distribution(MPI_COMM_WORLD);
+  options.distribution = &distribution;
+  const RunResult distributed = run_scene(scene, options);
+  const Json::Value &a = serial.summary, &b = distributed.summary;
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["sim_time"], b["sim_time"]);
+  for (const char* measure : {"front_vs_T", "front_vs_T_best_delay"}) {
+    const double x = a["validation"][measure]["rms"].asDouble(), y = b["validation"][measure]["rms"].asDouble();
+    if (processes() == 1) {
+      EXPECT_EQ(x, y) << measure;  // the serial run itself
+    } else {
+      EXPECT_NEAR(x, y, round_off * x) << measure;
+    }
+  }
+  EXPECT_EQ(b.isMember("processes"), processes() > 1);
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A run paused with a checkpoint and resumed at as many processes writes what the run in one go
+// writes, byte for byte: each process resumes with its own particles in its own order, the
+// regions and the halo as they were.
+TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int id = static_cast<int>(getpid());
+  MPI_Bcast(&id, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sph_distributed_test_" + std::to_string(id));
+  const Scene scene = parse_scene(std::string(dam_break()), "dam_break",
+                                  {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005", "pictures=[]"});
+  RunOptions options;
+  options.write_files = rank == 0;
+  options.progress = false;
+  options.adapt_threads = false;
+  options.overwrite = true;
+  const auto run = [&](const std::filesystem::path& out, double stop_at, io::Checkpoint* resume) {
+    MpiDistribution distribution(MPI_COMM_WORLD);
+    RunOptions o = options;
+    o.out_dir = out;
+    o.stop_at = stop_at;
+    o.resume = resume;
+    o.distribution = &distribution;
+    return run_scene(scene, o);
+  };
+  run(dir / "whole", std::numeric_limits<double>::infinity(), nullptr);
+  EXPECT_TRUE(run(dir / "resumed", 0.012, nullptr).paused);
+  MPI_Barrier(MPI_COMM_WORLD);  // the first process has written the checkpoint
+  Resumable resumable = read_checkpoint(dir / "resumed");
+  EXPECT_TRUE(run(dir / "resumed", std::numeric_limits<double>::infinity(), &resumable.checkpoint).diagnosis.empty());
+  if (rank == 0) {
+    for (const char* file : {"diagnostics.csv", "particles.pvd", "particles_000006.vtp"}) {
+      const std::string whole = file_bytes(dir / "whole" / file), resumed = file_bytes(dir / "resumed" / file);
+      EXPECT_FALSE(whole.empty()) << file;
+      EXPECT_TRUE(whole == resumed) << file << " differs";
+    }
+    std::filesystem::remove_all(dir);
+  }
+}
+
+TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
+  if (processes() == 1) GTEST_SKIP() << "one process runs every scene";
+  const Scene scene = parse_scene(std::string(find_builtin_scene("tank_drain")->yaml), "tank_drain", {});
+  RunOptions options;
+  options.write_files = false;
+  options.progress = false;
+  MpiDistribution distribution(MPI_COMM_WORLD);
+  options.distribution = &distribution;
+  try {
+    run_scene(scene, options);
+    ADD_FAILURE() << "the tank drain ran over processes";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outlets"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sph
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int failed = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return failed;
+}
