@@ -14,6 +14,8 @@ packages=(
   libcli11-dev                 # command line
   libgtest-dev                 # unit tests
   libbenchmark-dev             # benchmarks
+  libopenmpi-dev openmpi-bin   # the run over processes (mpirun -np N sph run: -DSPH_MPI=ON)
+  libtrilinos-zoltan-dev       # its partition of the plane (Zoltan's recursive coordinate bisection)
   gnuplot-nox                  # the plots every run draws (diagnostics.png, front.png, ...)
   clang libclang-rt-14-dev     # the fuzzers (scripts/fuzz.sh: libFuzzer, AddressSanitizer)
 )

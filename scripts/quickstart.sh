@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSPH_MPI=ON
 cmake --build build -j "$(nproc)" --target sph
 build/apps/sph/sph run dam_break --out out/dam_break --overwrite --set movie=on "$@"
 echo "Look at, in out/dam_break/: movie.gif, pictures.png, front.png and height.png (against the experiment),"

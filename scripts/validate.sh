@@ -24,7 +24,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/validation}
 sph=$(pwd)/build/apps/sph/sph
-[ -x "$sph" ] || { scripts/install-deps.sh; cmake -S . -B build -DCMAKE_BUILD_TYPE=Release; cmake --build build -j "$(nproc)"; }
+[ -x "$sph" ] || { scripts/install-deps.sh; cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSPH_MPI=ON; cmake --build build -j "$(nproc)"; }
 mkdir -p "$out"
 
 # The longest first, so that the other slot works through the rest meanwhile.

@@ -172,7 +172,10 @@ int run(const sph::Scene& scene, const std::filesystem::path& dir, const RunFlag
     std::fprintf(stderr, "sph: time: %s\n", line.c_str());
   }
   std::fprintf(stderr, "sph: output in %s (particles.pvd for ParaView, diagnostics.csv, summary.json, *.png)\n", dir.c_str());
-  if (result.interrupted && !processes.many()) std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());
+  if (result.interrupted && processes.many())
+    std::fprintf(stderr, "sph: continue it with: mpirun -np %d sph resume %s\n", processes.distribution()->size(), dir.c_str());
+  else if (result.interrupted)
+    std::fprintf(stderr, "sph: continue it with: sph resume %s\n", dir.c_str());
   // 3: stopped unstable; a run that went on past a broken limit (on_unstable: continue) finished.
   // Interrupted: 128 + the signal, as a shell reports it (130 for Ctrl-C, 143 for SIGTERM).
   if (result.paused) return 0;
@@ -283,7 +286,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     flags.disk_budget = disk_budget_gb * 1e9;
-    if (processes.many() && !*run_cmd) throw std::invalid_argument("only sph run runs over processes; start the others alone");
+    if (processes.many() && !*run_cmd && !*resume_cmd) {  // every process is told alike: the first says it
+      if (processes.first()) std::fprintf(stderr, "sph: only sph run and sph resume run over processes; start the others alone\n");
+      return 2;
+    }
     if (*run_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
