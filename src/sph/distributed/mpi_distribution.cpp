@@ -86,11 +86,25 @@ void MpiDistribution::take_options(const SolverOptions& options) {
   sort_interval_ = options.sort_interval;
 }
 
+void MpiDistribution::prepare_checkpoint() {
+  io::Archive mine;
+  mine(sent_, chosen_x_, chosen_y_, chosen_h_);
+  int length = static_cast<int>(mine.bytes().size());
+  std::vector<int> lengths(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm_);
+  std::exclusive_scan(lengths.begin(), lengths.end(), offsets.begin(), 0);
+  std::string all(rank_ == 0 ? static_cast<std::size_t>(offsets.back() + lengths.back()) : 0, '\0');
+  MPI_Gatherv(mine.bytes().data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE, 0, comm_);
+  checkpoint_states_.clear();
+  if (rank_ != 0) return;
+  for (int r = 0; r < size_; ++r) checkpoint_states_.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
+}
+
 void MpiDistribution::persist(io::Archive& a) {
   a.section("processes");
   std::uint64_t processes = static_cast<std::uint64_t>(size_);
   std::vector<ZoltanPartition::Region> regions = partition_->regions();
-  a(processes, gathered_counts_, regions, halo_depth_, rebalances_);
+  a(processes, gathered_counts_, regions, halo_depth_, rebalances_, checkpoint_states_);
 }
 
 void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) {
@@ -98,13 +112,13 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
   a.section("processes");
   std::uint64_t processes = 0;
   std::vector<ZoltanPartition::Region> regions;
-  a(processes, gathered_counts_, regions, halo_depth_, rebalances_);
+  a(processes, gathered_counts_, regions, halo_depth_, rebalances_, checkpoint_states_);
   if (processes != static_cast<std::uint64_t>(size_))
     a.refuse("a run of " + std::to_string(processes) + " processes, resumed with " + std::to_string(size_) +
              " (resume it with as many: its particles are held in their processes' order)");
   const std::uint64_t held = std::accumulate(gathered_counts_.begin(), gathered_counts_.end(), std::uint64_t{0});
-  if (gathered_counts_.size() != processes || regions.size() != processes || held != global.size() || halo_depth_ == 0 ||
-      halo_depth_ > 64)
+  if (gathered_counts_.size() != processes || regions.size() != processes || checkpoint_states_.size() != processes ||
+      held != global.size() || halo_depth_ == 0 || halo_depth_ > 64)
     a.refuse(std::to_string(gathered_counts_.size()) + " processes' counts of " + std::to_string(held) + " particles for " +
              std::to_string(global.size()) + ", " + std::to_string(regions.size()) + " regions, a halo " +
              std::to_string(halo_depth_) + " supports deep");
@@ -119,7 +133,17 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
   pack_particles(global, mine, bytes);
   append_packed(local, bytes);
   owned_ = local.size();
-  make_halo(local);
+  // The halo as the process had it, so that its sums run in the same order.
+  io::Archive state(checkpoint_states_[static_cast<std::size_t>(rank_)], "the checkpoint's halo of process " + std::to_string(rank_));
+  state(sent_, chosen_x_, chosen_y_, chosen_h_);
+  state.expect_end();
+  const auto within = [&](const std::vector<std::uint32_t>& list) {
+    return std::all_of(list.begin(), list.end(), [&](std::uint32_t i) { return i < owned_; });
+  };
+  if (sent_.size() != processes || chosen_x_.size() != owned_ || chosen_y_.size() != owned_ || !std::all_of(sent_.begin(), sent_.end(), within))
+    a.refuse("a halo of process " + std::to_string(rank_) + " that is not of its " + std::to_string(owned_) + " particles");
+  checkpoint_states_.clear();
+  send_halo(local, false);
 }
 
 void MpiDistribution::cut(const ParticleStore& local) {
@@ -174,12 +198,34 @@ void MpiDistribution::make_halo(ParticleStore& local) {
       }
     }
   }
-  std::vector<std::vector<std::byte>> outgoing(static_cast<std::size_t>(size_));
-  for (int r = 0; r < size_; ++r)
-    if (r != rank_) pack_particles(local, copies[static_cast<std::size_t>(r)], outgoing[static_cast<std::size_t>(r)]);
-  append_packed(local, all_to_all(outgoing));
+  sent_ = std::move(copies);
+  chosen_x_.assign(local.x.begin(), local.x.begin() + static_cast<std::ptrdiff_t>(owned_));
+  chosen_y_.assign(local.y.begin(), local.y.begin() + static_cast<std::ptrdiff_t>(owned_));
+  chosen_h_ = h;
+  send_halo(local, false);
   halo_fraction_sum_ += owned_ > 0 ? static_cast<double>(local.size() - owned_) / static_cast<double>(owned_) : 0.0;
   ++exchanges_;
+}
+
+void MpiDistribution::send_halo(ParticleStore& local, bool in_place) {
+  std::vector<std::vector<std::byte>> outgoing(static_cast<std::size_t>(size_));
+  for (int r = 0; r < size_; ++r)
+    if (r != rank_) pack_particles(local, sent_[static_cast<std::size_t>(r)], outgoing[static_cast<std::size_t>(r)]);
+  const std::vector<std::byte> received = all_to_all(outgoing);
+  if (in_place) overwrite_packed(local, received, owned_);
+  else append_packed(local, received);
+}
+
+bool MpiDistribution::halo_expired(const ParticleStore& local, std::size_t steps) {
+  if (sort_interval_ > 0 && steps % static_cast<std::size_t>(sort_interval_) == 0) return true;  // the same on every process
+  // The farthest any own particle moved, and how much further the halo's chains reach as h grows.
+  double moved = 0.0;
+  for (std::size_t i = 0; i < owned_; ++i) moved = std::max(moved, std::hypot(local.x[i] - chosen_x_[i], local.y[i] - chosen_y_[i]));
+  double reach[2] = {moved, max_h(local, owned_)};
+  MPI_Allreduce(MPI_IN_PLACE, reach, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  const double growth = static_cast<double>(halo_depth_) * support_ * std::max(0.0, reach[1] - chosen_h_);
+  // A pair of particles closes in by twice what each moved; the margin is one support.
+  return 2.0 * reach[0] + growth > support_ * chosen_h_ || !(reach[0] >= 0.0);
 }
 
 void MpiDistribution::drop_halo(ParticleStore& local) {
@@ -195,6 +241,11 @@ void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports)
 }
 
 void MpiDistribution::exchange(ParticleStore& local, std::size_t steps) {
+  if (!halo_expired(local, steps)) {
+    send_halo(local, true);
+    ++refreshes_;
+    return;
+  }
   drop_halo(local);
   double weight = 0.0;
   for (std::size_t i = 0; i < owned_; ++i) weight += cost(local.kind[i]);
@@ -227,9 +278,11 @@ StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double ma
   } catch (const SimulationError& e) {
     failure = e.what();
   }
-  agree_on_failure(failure);
+  const Clock::time_point stepped = Clock::now();
+  agree_on_failure(failure);  // the first collective after the step: where the faster processes wait
   const Clock::time_point began = Clock::now();
   exchange(local, solver.steps());
+  wait_seconds_ += std::chrono::duration<double>(began - stepped).count();
   exchange_seconds_ += std::chrono::duration<double>(Clock::now() - began).count();
   return report;
 }
@@ -270,6 +323,7 @@ std::vector<std::byte> MpiDistribution::all_to_all(const std::vector<std::vector
   const auto n = static_cast<std::size_t>(size_);
   std::vector<int> send_counts(n), send_offsets(n), receive_counts(n), receive_offsets(n);
   for (std::size_t r = 0; r < n; ++r) send_counts[r] = static_cast<int>(outgoing[r].size());
+  bytes_sent_ += std::accumulate(send_counts.begin(), send_counts.end(), 0.0);
   std::exclusive_scan(send_counts.begin(), send_counts.end(), send_offsets.begin(), 0);
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm_);
   std::exclusive_scan(receive_counts.begin(), receive_counts.end(), receive_offsets.begin(), 0);
@@ -292,15 +346,24 @@ double MpiDistribution::sum(double value) {
   return value;
 }
 
-void MpiDistribution::summarise(Json::Value& summary) const {
+void MpiDistribution::summarise(Json::Value& summary) {
+  // Each process's numbers, in process order.
+  constexpr int fields = 6;
+  const double mine[fields] = {static_cast<double>(owned_), exchanges_ > 0 ? halo_fraction_sum_ / static_cast<double>(exchanges_) : 0.0,
+                               exchange_seconds_, wait_seconds_, static_cast<double>(migrated_in_), bytes_sent_};
+  std::vector<double> all(static_cast<std::size_t>(fields * size_));
+  MPI_Allgather(mine, fields, MPI_DOUBLE, all.data(), fields, MPI_DOUBLE, comm_);
   Json::Value& s = summary["processes"];
   s["count"] = size_;
   s["halo_depth_supports"] = static_cast<Json::UInt64>(halo_depth_);
-  s["halo_copies_per_own_particle"] = exchanges_ > 0 ? halo_fraction_sum_ / static_cast<double>(exchanges_) : 0.0;
-  s["last_imbalance"] = imbalance_;
   s["cuts"] = static_cast<Json::UInt64>(rebalances_);
-  s["migrated_in_process_0"] = static_cast<Json::UInt64>(migrated_in_);
-  s["exchange_seconds_process_0"] = exchange_seconds_;
+  s["last_imbalance"] = imbalance_;  // the heaviest process's load over the mean, weighted as cut()
+  s["halo_refreshes"] = static_cast<Json::UInt64>(refreshes_);  // steps whose halo was kept, its values sent again
+  s["halos_chosen"] = static_cast<Json::UInt64>(exchanges_);
+  const char* names[fields] = {"own_particles", "halo_copies_per_own_particle", "exchange_seconds", "wait_seconds", "migrated_in",
+                               "bytes_sent"};
+  for (int f = 0; f < fields; ++f)
+    for (int r = 0; r < size_; ++r) s[names[f]].append(all[static_cast<std::size_t>(r * fields + f)]);
 }
 
 }  // namespace sph

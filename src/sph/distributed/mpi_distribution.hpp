@@ -6,9 +6,13 @@
 // step, with every field, instead of the fields of each pass in turn. Its own particles' sums then
 // hold the serial run's pairs, in their local order (the same values to round-off).
 //
-// After a step the halo is dropped, particles that left the region (Zoltan's cuts decide) move to
-// their new process, the plane is cut anew when the heaviest process carries more than
-// `rebalance_threshold` times the mean, and the halo is made again.
+// The halo's last support is a margin for what moves: the copies a process sends are kept, and
+// after a step only their values are sent again, in place, until a particle has moved half the
+// margin (its h growth counted) or the own particles are re-sorted. Then the halo is dropped,
+// particles that left their region (Zoltan's cuts) move to their new process, the plane is cut
+// anew when the heaviest process carries more than `rebalance_threshold` times the mean, and the
+// halo is chosen again. Between those the particles stand where the solver's kept neighbour
+// lists expect them, so a step searches no more often than a serial one.
 
 #include <mpi.h>
 
@@ -39,7 +43,8 @@ class MpiDistribution final : public Distribution {
   void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) override;
   double sum(double value) override;
   bool first_says(bool value) override;
-  void summarise(Json::Value& summary) const override;
+  void summarise(Json::Value& summary) override;
+  void prepare_checkpoint() override;
 
   // This process's own particles: local[0, owned()) (the rest is halo).
   std::size_t owned() const { return owned_; }
@@ -56,6 +61,10 @@ class MpiDistribution final : public Distribution {
   void cut(const ParticleStore& local);
   void migrate(ParticleStore& local);
   void make_halo(ParticleStore& local);
+  // The kept copies' values, appended as a new halo or written over the halo in place.
+  void send_halo(ParticleStore& local, bool in_place);
+  // Whether a particle has moved half the margin since the halo was chosen, or the sort is due.
+  bool halo_expired(const ParticleStore& local, std::size_t steps);
   // Sends each process its bytes, returns what the others sent, in process order.
   std::vector<std::byte> all_to_all(const std::vector<std::vector<std::byte>>& outgoing);
   // One process's error, said on every process (SimulationError), or nothing.
@@ -71,9 +80,17 @@ class MpiDistribution final : public Distribution {
   CellGrid sort_grid_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint64_t> gathered_counts_;  // each process's own particles at the last gather
+  // The halo kept: the own particles each process is sent, and where the own particles stood and
+  // the largest h when they were chosen.
+  std::vector<std::vector<std::uint32_t>> sent_;
+  std::vector<double> chosen_x_, chosen_y_;
+  double chosen_h_ = 0.0;
+  std::vector<std::string> checkpoint_states_;  // the first process's: each process's kept halo
   // What summary.json reports.
-  double exchange_seconds_ = 0.0, imbalance_ = 1.0;
-  std::size_t rebalances_ = 0, exchanges_ = 0, migrated_in_ = 0;
+  // The exchanges' time, and the time waiting at the end of a step for the slowest process.
+  double exchange_seconds_ = 0.0, wait_seconds_ = 0.0, imbalance_ = 1.0;
+  std::size_t rebalances_ = 0, exchanges_ = 0, migrated_in_ = 0, refreshes_ = 0;
+  double bytes_sent_ = 0.0;  // by the exchanges' all-to-alls (halo values, migrants), to the other processes
   double halo_fraction_sum_ = 0.0;  // halo copies over own particles, summed over exchanges
 };
 

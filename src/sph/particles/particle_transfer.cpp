@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace sph {
@@ -36,25 +37,42 @@ void pack_particles(const ParticleStore& store, std::span<const std::uint32_t> w
   });
 }
 
-std::size_t append_packed(ParticleStore& store, std::span<const std::byte> bytes) {
-  std::size_t appended = 0;
+namespace {
+
+// Reads the packs one after another into store[at, at + count), growing the store first when
+// `grow`; returns the particles read.
+std::size_t unpack(ParticleStore& store, std::span<const std::byte> bytes, std::size_t at, bool grow) {
+  std::size_t read = 0;
   while (!bytes.empty()) {
     Count count = 0;
-    if (bytes.size() < sizeof(Count)) throw std::invalid_argument("append_packed: a pack cut short before its count");
+    if (bytes.size() < sizeof(Count)) throw std::invalid_argument("particle packs: one cut short before its count");
     std::memcpy(&count, bytes.data(), sizeof(Count));
     bytes = bytes.subspan(sizeof(Count));
-    const std::size_t n0 = store.size();
+    if (!grow && at + count > store.size())
+      throw std::invalid_argument("particle packs: " + std::to_string(at + count) + " particles written over a store of " +
+                                  std::to_string(store.size()));
     store.for_each_field([&](std::string_view name, auto& values) {
       using Value = typename std::remove_reference_t<decltype(values)>::value_type;
       const std::size_t size = static_cast<std::size_t>(count) * sizeof(Value);
-      if (bytes.size() < size) throw std::invalid_argument("append_packed: a pack cut short in its field '" + std::string(name) + "'");
-      values.resize(n0 + count);
-      if (count > 0) std::memcpy(values.data() + n0, bytes.data(), size);
+      if (bytes.size() < size) throw std::invalid_argument("particle packs: one cut short in its field '" + std::string(name) + "'");
+      if (grow) values.resize(at + count);
+      if (count > 0) std::memcpy(values.data() + at, bytes.data(), size);
       bytes = bytes.subspan(size);
     });
-    appended += count;
+    at += count;
+    read += count;
   }
-  return appended;
+  return read;
+}
+
+}  // namespace
+
+std::size_t append_packed(ParticleStore& store, std::span<const std::byte> bytes) {
+  return unpack(store, bytes, store.size(), true);
+}
+
+std::size_t overwrite_packed(ParticleStore& store, std::span<const std::byte> bytes, std::size_t first) {
+  return unpack(store, bytes, first, false);
 }
 
 void enable_fields_of(const ParticleStore& from, ParticleStore& to) {

@@ -20,6 +20,10 @@ void pack_particles(const ParticleStore& store, std::span<const std::uint32_t> w
 // std::invalid_argument when the bytes are not whole packs of this store's fields.
 std::size_t append_packed(ParticleStore& store, std::span<const std::byte> bytes);
 
+// Writes the particles of the packs over store[first, first + their count), every field; returns
+// how many. Throws std::invalid_argument when they are not whole packs or do not fit.
+std::size_t overwrite_packed(ParticleStore& store, std::span<const std::byte> bytes, std::size_t first);
+
 // Enables in `to` every optional field `from` has.
 void enable_fields_of(const ParticleStore& from, ParticleStore& to);
 

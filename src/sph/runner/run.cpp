@@ -279,7 +279,10 @@ class Run {
     std::vector<CheckpointPart> parts = checkpoint_parts();
     if (resumed_) restore(parts);
     if (options.write_files || distribution_)  // every process of a distributed run takes part in a checkpoint
-      add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time(), [this] { gather(); });
+      add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time(), [this] {
+        gather();
+        if (distribution_) distribution_->prepare_checkpoint();
+      });
     open_files();
   }
 
@@ -365,7 +368,7 @@ class Run {
     Json::Value& s = result_.summary;
     gather();
     summarise_run(scene_, *solver_, store_, record_, clock_, governor, threads, fluid_count_, wall_count_, result_, s);
-    if (distribution_) distribution_->summarise(s);
+    if (distribution_ && !alone_) distribution_->summarise(s);
     const bool write_files = files_ && !result_.output_failed;
     try {
       if (write_files) folder_->check_intact();

@@ -37,8 +37,11 @@ class Distribution {
   // Every process's own particles into `global`, on every process: the first process's, then the
   // second's..., each in its own order (a checkpoint's particles, which resume() hands back).
   virtual void gather(const ParticleStore& local, ParticleStore& global) = 0;
-  // A checkpoint's part, after a gather: how many particles each process holds, its region, the
-  // halo's depth. Loading it is resume()'s.
+  // Before a checkpoint, on every process (after a gather): the first process collects what
+  // persist() saves of the others.
+  virtual void prepare_checkpoint() = 0;
+  // A checkpoint's part, on the first process: how many particles each process holds, the
+  // regions, each process's halo. Loading it is resume()'s.
   virtual void persist(io::Archive& archive) = 0;
   // From a checkpoint of as many processes: `global` holds its particles (gathered), `part` its
   // persist(); `local` becomes this process's share, in its order then, and its halo. Refuses
@@ -49,8 +52,8 @@ class Distribution {
   // The first process's value, on every process: its decisions (stop here) are every process's.
   virtual bool first_says(bool value) = 0;
   // What summary.json says of the decomposition: processes, particles a process, halo and
-  // communication.
-  virtual void summarise(Json::Value& summary) const = 0;
+  // communication. Every process calls it (each tells its own numbers).
+  virtual void summarise(Json::Value& summary) = 0;
 };
 
 // This process's solver of its share of `global`: `local` holds the share and a first halo deeper
