@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Strong scaling of the dam break over processes (a build with -DSPH_MPI=ON): one process of 2
-# threads (the serial run), two processes of 1 thread, two of 2 threads (4 threads on the 2 cores:
-# oversubscribed). Each configuration runs to two end times and the step's cost is the difference
+# Strong scaling of the dam break over processes (a build with -DSPH_MPI=ON): one process of 1 and
+# of 2 threads (the serial run), two processes of 1 thread, two of 2 threads (4 threads on the 2
+# cores: oversubscribed). Each configuration runs to two end times and the step's cost is the difference
 # over the difference in steps, so that building the scene and the first evaluation are left out.
-# Prints seconds a step, the speed-up over the serial run, and each process's exchange (the halo
-# and the migration) and wait (for the slowest process) as shares of a step.
+# Prints seconds a step, the speed-up over one process of one thread, and each process's exchange
+# (the halo and the migration) and wait (for the slowest process) as shares of a step.
 #   bench/mpi_scaling.sh [BUILD] [RESOLUTION] [SHORT_END] [LONG_END]
 # (the defaults: build, 707 = 10^6 fluid particles, 3e-5 and 9e-5 s: about 19 and 57 steps)
 set -euo pipefail
@@ -15,7 +15,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=PASSIVE
 scene=(dam_break --set resolution="$resolution" --set vtk=off --set pictures=[] --set movie=off --set output_interval=1 --quiet --fixed-threads)
-configurations=("1 2" "2 1" "2 2")
+configurations=("1 1" "1 2" "2 1" "2 2")
 for c in "${configurations[@]}"; do
   read -r np threads <<<"$c"
   for end in "$short" "$long"; do
@@ -40,7 +40,7 @@ for c in configs:
         p, q = b["processes"], a["processes"]
         exch = [(x - y) / steps / per_step for x, y in zip(p["exchange_seconds"], q["exchange_seconds"])]
         wait = [(x - y) / steps / per_step for x, y in zip(p["wait_seconds"], q["wait_seconds"])]
-        halo = p["halo_copies_per_own_particle"]
+        halo = [h / o for h, o in zip(p["halo_copies"], p["own_particles"])]
         shares = ("exchange " + " / ".join(f"{100 * e:.1f} %" for e in exch) + ", wait " + " / ".join(f"{100 * w:.1f} %" for w in wait)
                   + ", halo copies a particle " + " / ".join(f"{h:.3f}" for h in halo) + f", imbalance {p['last_imbalance']:.3f}")
     print(f"| {np} x {threads} | {b['fluid_particles'] + b['wall_particles']} | {steps} | {per_step:.3f} s | {serial / per_step:.2f} | {shares} |")

@@ -4,7 +4,7 @@
 //   sph run SCENE [--out DIR] [--threads N] [--set key=value ...] [--disk-budget GB] [--overwrite]
 //                 [--checkpoint-every T] [--stop-at T] [--quiet]
 //   sph resume DIR [--threads N] [--checkpoint-every T] [--stop-at T] [--quiet]
-//   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB]
+//   sph check SCENE [--set key=value ...] [--out DIR] [--disk-budget GB] [--processes N]
 //   sph scenes
 //   sph keys                            (every scene key, from the parser)
 //   sph init SCENE > my_case.yaml
@@ -242,6 +242,9 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", sets, "override a scene key, as for run");
   check_cmd->add_option("--out", out, "the output directory the run would use (for the free space)");
   check_cmd->add_option("--disk-budget", disk_budget_gb, "the most the output may take [GB]")->check(CLI::PositiveNumber);
+  int check_processes = 1;
+  check_cmd->add_option("--processes", check_processes, "also each process's particles and memory over N processes (mpirun -np N)")
+      ->check(CLI::Range(1, 1 << 16));
 
   CLI::App* scenes_cmd = app.add_subcommand("scenes", "list the built-in scenes");
   CLI::App* keys_cmd = app.add_subcommand("keys", "print every scene key: what it takes, its default and its rules (Markdown)");
@@ -305,7 +308,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) {
       const sph::SceneText text = sph::load_scene_text(scene);
       const sph::Scene parsed = sph::parse_scene(text.yaml, text.source, sets);
-      std::fputs(sph::check_scene(parsed, output_dir(out, parsed), disk_budget_gb * 1e9).c_str(), stdout);
+      std::fputs(sph::check_scene(parsed, output_dir(out, parsed), disk_budget_gb * 1e9, check_processes).c_str(), stdout);
       return 0;
     }
     if (*keys_cmd) {

@@ -1,4 +1,5 @@
 #include "sph/particles/particle_store.hpp"
+#include "sph/particles/particle_transfer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -125,6 +126,40 @@ TEST(ParticleStore, CountsByKind) {
   EXPECT_EQ(s.count(ParticleKind::fluid), 10u);
   EXPECT_EQ(s.count(ParticleKind::wall), 10u);
   EXPECT_EQ(s.count(ParticleKind::outlet), 10u);
+}
+
+}  // namespace
+}  // namespace sph
+
+namespace sph {
+namespace {
+
+// Packs carry every field and the ids, in the order asked; several packs end to end read back as
+// one; written over a store's slots they replace exactly those; a pack cut short is refused.
+TEST(ParticleTransfer, PacksCarryEveryFieldInTheOrderAsked) {
+  const ParticleStore source = make_store(10);
+  std::vector<std::byte> bytes;
+  const std::vector<std::uint32_t> first = {7, 2, 9}, second = {0, 5};
+  pack_particles(source, first, bytes);
+  pack_particles(source, second, bytes);
+  ParticleStore target;
+  enable_fields_of(source, target);
+  EXPECT_EQ(append_packed(target, bytes), 5u);
+  ASSERT_EQ(target.size(), 5u);
+  const std::size_t expected[] = {7, 2, 9, 0, 5};
+  for (std::size_t i = 0; i < 5; ++i) expect_particle(target, i, expected[i]);
+
+  ParticleStore over = make_store(6);
+  std::vector<std::byte> two;
+  pack_particles(source, second, two);
+  EXPECT_EQ(overwrite_packed(over, two, 3), 2u);
+  for (std::size_t i = 0; i < 6; ++i) expect_particle(over, i, i == 3 ? 0 : i == 4 ? 5 : i);
+  EXPECT_THROW(overwrite_packed(over, two, 5), std::invalid_argument);  // 2 particles from slot 5 of 6
+
+  bytes.resize(bytes.size() - 3);
+  ParticleStore cut;
+  enable_fields_of(source, cut);
+  EXPECT_THROW(append_packed(cut, bytes), std::invalid_argument);
 }
 
 }  // namespace

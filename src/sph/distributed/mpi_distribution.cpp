@@ -16,11 +16,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// What a particle costs a step, against a fluid particle: what its pairs cost. A wall's pairs are
-// its fluid neighbours alone (solver/boundary_lists.hpp): near the water about a quarter of a
-// fluid particle's, above it none. At one spacing the fluid particles cost alike.
-double cost(ParticleKind kind) { return kind == ParticleKind::fluid ? 1.0 : 0.25; }
-
 double max_h(const ParticleStore& s, std::size_t count) {
   double h = 0.0;
   for (std::size_t i = 0; i < count; ++i) h = std::max(h, s.h[i]);
@@ -144,11 +139,12 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
     a.refuse("a halo of process " + std::to_string(rank_) + " that is not of its " + std::to_string(owned_) + " particles");
   checkpoint_states_.clear();
   send_halo(local, false);
+  halo_ = local.size() - owned_;
 }
 
 void MpiDistribution::cut(const ParticleStore& local) {
   std::vector<float> weights(owned_);
-  for (std::size_t i = 0; i < owned_; ++i) weights[i] = static_cast<float>(cost(local.kind[i]));
+  for (std::size_t i = 0; i < owned_; ++i) weights[i] = static_cast<float>(particle_cost(local.kind[i]));
   partition_->cut(std::span(local.x).first(owned_), std::span(local.y).first(owned_), weights);
   ++rebalances_;
 }
@@ -203,7 +199,7 @@ void MpiDistribution::make_halo(ParticleStore& local) {
   chosen_y_.assign(local.y.begin(), local.y.begin() + static_cast<std::ptrdiff_t>(owned_));
   chosen_h_ = h;
   send_halo(local, false);
-  halo_fraction_sum_ += owned_ > 0 ? static_cast<double>(local.size() - owned_) / static_cast<double>(owned_) : 0.0;
+  halo_ = local.size() - owned_;
   ++exchanges_;
 }
 
@@ -248,7 +244,7 @@ void MpiDistribution::exchange(ParticleStore& local, std::size_t steps) {
   }
   drop_halo(local);
   double weight = 0.0;
-  for (std::size_t i = 0; i < owned_; ++i) weight += cost(local.kind[i]);
+  for (std::size_t i = 0; i < owned_; ++i) weight += particle_cost(local.kind[i]);
   double load[2] = {weight, weight};  // the largest, and the sum
   MPI_Allreduce(MPI_IN_PLACE, &load[0], 1, MPI_DOUBLE, MPI_MAX, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &load[1], 1, MPI_DOUBLE, MPI_SUM, comm_);
@@ -263,6 +259,7 @@ StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double ma
   // The step every process takes: the smallest any asks for (min is exact, so it is the serial
   // run's), its limit the first such process's.
   const SolverOptions& o = solver.options();
+  MPI_Bcast(&max_dt, 1, MPI_DOUBLE, 0, comm_);  // the first process's outputs set where a step must end
   const TimeStepChoice mine = choose_time_step(local, o.time_step, o.eos);
   std::vector<double> dts(static_cast<std::size_t>(size_));
   std::vector<int> limits(static_cast<std::size_t>(size_));
@@ -349,7 +346,7 @@ double MpiDistribution::sum(double value) {
 void MpiDistribution::summarise(Json::Value& summary) {
   // Each process's numbers, in process order.
   constexpr int fields = 6;
-  const double mine[fields] = {static_cast<double>(owned_), exchanges_ > 0 ? halo_fraction_sum_ / static_cast<double>(exchanges_) : 0.0,
+  const double mine[fields] = {static_cast<double>(owned_), static_cast<double>(halo_),
                                exchange_seconds_, wait_seconds_, static_cast<double>(migrated_in_), bytes_sent_};
   std::vector<double> all(static_cast<std::size_t>(fields * size_));
   MPI_Allgather(mine, fields, MPI_DOUBLE, all.data(), fields, MPI_DOUBLE, comm_);
@@ -360,7 +357,7 @@ void MpiDistribution::summarise(Json::Value& summary) {
   s["last_imbalance"] = imbalance_;  // the heaviest process's load over the mean, weighted as cut()
   s["halo_refreshes"] = static_cast<Json::UInt64>(refreshes_);  // steps whose halo was kept, its values sent again
   s["halos_chosen"] = static_cast<Json::UInt64>(exchanges_);
-  const char* names[fields] = {"own_particles", "halo_copies_per_own_particle", "exchange_seconds", "wait_seconds", "migrated_in",
+  const char* names[fields] = {"own_particles", "halo_copies", "exchange_seconds", "wait_seconds", "migrated_in",
                                "bytes_sent"};
   for (int f = 0; f < fields; ++f)
     for (int r = 0; r < size_; ++r) s[names[f]].append(all[static_cast<std::size_t>(r * fields + f)]);

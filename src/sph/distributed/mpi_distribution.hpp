@@ -91,7 +91,7 @@ class MpiDistribution final : public Distribution {
   double exchange_seconds_ = 0.0, wait_seconds_ = 0.0, imbalance_ = 1.0;
   std::size_t rebalances_ = 0, exchanges_ = 0, migrated_in_ = 0, refreshes_ = 0;
   double bytes_sent_ = 0.0;  // by the exchanges' all-to-alls (halo values, migrants), to the other processes
-  double halo_fraction_sum_ = 0.0;  // halo copies over own particles, summed over exchanges
+  std::size_t halo_ = 0;  // copies in the halo last chosen
 };
 
 }  // namespace sph

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sph/scene/size_estimate.hpp"
+#include "sph/solver/distribution.hpp"
 #include "sph/solver/solver.hpp"
 #include "sph/time/time_step.hpp"
 
@@ -37,9 +38,32 @@ std::string describe_bins(const ParticleStore& store, const Solver& solver, cons
               bins.dt, 1 << bins.depth, counts.c_str(), evaluations, evaluations / finest);
 }
 
+// Over `processes`: each one's particles and halo, as the partition would cut the initial state,
+// and the memory that takes: its share of the run's, and the copy of every particle's fields
+// that each process keeps for the outputs (solver/distribution.hpp).
+std::string describe_processes(const ParticleStore& store, const Solver& solver, const RunEstimate& e, int processes) {
+  const double h_max = *std::max_element(store.h.begin(), store.h.end());
+  const double width = static_cast<double>(solver.halo_depth()) * kernel_support(solver.options().kernel) * h_max;
+  const std::vector<ProcessShare> shares = estimate_shares(store, processes, width);
+  double field_bytes = 0.0;  // a particle's, in the store
+  store.for_each_field([&](std::string_view, const auto& values) { field_bytes += sizeof(values[0]); });
+  const double n = static_cast<double>(store.size()), gathered = field_bytes * n;
+  std::string own, memory;
+  double largest = 0.0;
+  for (const ProcessShare& share : shares) {
+    const double held = static_cast<double>(share.own + share.halo);
+    const double bytes = (e.memory_bytes - gathered) * held / n + gathered;  // the run's memory is the store's and more
+    largest = std::max(largest, bytes);
+    own += line("%s%zu + %zu", own.empty() ? "" : ", ", share.own, share.halo);
+  }
+  return line("  processes: %d: own + halo particles %s (a halo %zu supports of the largest h deep); about %.3g MB for the "
+              "largest process, %.3g MB of it the copy of every particle that each keeps for the outputs\n",
+              processes, own.c_str(), solver.halo_depth(), largest / 1e6, gathered / 1e6);
+}
+
 }  // namespace
 
-std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir, double disk_budget) {
+std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir, double disk_budget, int processes) {
   const RunEstimate e = estimate_run(scene);
   const double memory = available_memory_bytes(), disk = std::min(disk_budget, available_disk_bytes(out_dir));
   refuse_if_too_big(e, memory, disk);
@@ -60,6 +84,7 @@ std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir
   report += line("  first dt:  %.3g s (%s limit): %.3g steps to end_time = %g s if it held\n", first.dt,
                  std::string(to_string(first.limit)).c_str(), scene.end_time / first.dt, scene.end_time);
   if (built.solver.time_bins) report += describe_bins(store, solver, built.solver);
+  if (processes > 1) report += describe_processes(store, solver, e, processes);
   report += line("  output:    %.0f output times (every %g s), about %.3g MB (VTK %s, %zu pictures, movie %s); %.3g GB free for %s\n",
                  e.frames, scene.output.interval, e.disk_bytes / 1e6, scene.output.vtk ? "on" : "off",
                  scene.output.picture_times.size(), scene.output.movie ? "on" : "off", disk / 1e9, out_dir.c_str());

@@ -11,6 +11,7 @@
 namespace sph {
 
 // The report, several lines; throws SceneError for a scene that run_scene would refuse.
-std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir, double disk_budget);
+// `processes` > 1: also each process's particles and memory in a run over that many (mpirun).
+std::string check_scene(const Scene& scene, const std::filesystem::path& out_dir, double disk_budget, int processes = 1);
 
 }  // namespace sph

@@ -334,10 +334,12 @@ class Run {
   }
   void draw_pictures() {
     clock_.output([&] {
-      for (const double t : schedule_.pictures_due(solver_->time())) {
-        gather();
+      const std::vector<double> due = schedule_.pictures_due(solver_->time());
+      // The analysis adds pictures from its measures: the first process's decide when all gather.
+      if (!all_agree(!due.empty())) return;
+      gather();
+      for (const double t : due)
         for (const auto& o : outputs_.list) o->picture(view_, t);
-      }
     });
   }
   // The row of this moment, judged, and written by every output.

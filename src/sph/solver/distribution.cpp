@@ -1,11 +1,51 @@
 #include "sph/solver/distribution.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
 namespace sph {
 
 namespace {
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+// Bisects the particles `which` into `parts` regions inside `box`: along the box's longer side,
+// at the weight that gives each side its share, as Zoltan's RCB does.
+void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts, Box box, std::vector<Box>& regions,
+            std::vector<std::vector<std::uint32_t>>& members) {
+  if (parts == 1 || which.empty()) {
+    for (int k = 0; k < parts; ++k) {
+      regions.push_back(box);
+      members.push_back(k == 0 ? which : std::vector<std::uint32_t>{});
+    }
+    return;
+  }
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, total = 0.0;
+  for (const std::uint32_t i : which) {
+    x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+    total += particle_cost(s.kind[i]);
+  }
+  const bool along_x = x1 - x0 >= y1 - y0;
+  const auto& c = along_x ? s.x : s.y;
+  std::sort(which.begin(), which.end(), [&](std::uint32_t a, std::uint32_t b) { return c[a] < c[b]; });
+  const int left = parts / 2;
+  const double wanted = total * left / parts;
+  double weight = 0.0;
+  std::size_t split = 0;
+  while (split < which.size() && weight + particle_cost(s.kind[which[split]]) <= wanted) weight += particle_cost(s.kind[which[split++]]);
+  const double cut = split < which.size() ? c[which[split]] : (along_x ? x1 : y1);
+  Box low = box, high = box;
+  (along_x ? low.x1 : low.y1) = cut;
+  (along_x ? high.x0 : high.y0) = cut;
+  bisect(s, {which.begin(), which.begin() + static_cast<std::ptrdiff_t>(split)}, left, low, regions, members);
+  bisect(s, {which.begin() + static_cast<std::ptrdiff_t>(split), which.end()}, parts - left, high, regions, members);
+}
 
 // The solver of a process: the distribution sorts the process's own particles.
 SolverOptions options_of_a_process(const SolverOptions& options) {
@@ -15,6 +55,27 @@ SolverOptions options_of_a_process(const SolverOptions& options) {
 }
 
 }  // namespace
+
+std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int processes, double halo_width) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::uint32_t> all(store.size());
+  std::iota(all.begin(), all.end(), 0u);
+  std::vector<Box> regions;
+  std::vector<std::vector<std::uint32_t>> members;
+  bisect(store, std::move(all), processes, {-inf, -inf, inf, inf}, regions, members);
+  std::vector<ProcessShare> shares(regions.size());
+  for (std::size_t p = 0; p < regions.size(); ++p) shares[p].own = members[p].size();
+  for (std::size_t p = 0; p < regions.size(); ++p)
+    for (std::size_t q = 0; q < regions.size(); ++q) {
+      if (p == q) continue;
+      const Box& g = regions[q];
+      for (const std::uint32_t i : members[p])
+        if (store.x[i] + halo_width >= g.x0 && store.x[i] - halo_width < g.x1 && store.y[i] + halo_width >= g.y0 &&
+            store.y[i] - halo_width < g.y1)
+          ++shares[q].halo;
+    }
+  return shares;
+}
 
 std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                  const SolverOptions& options) {

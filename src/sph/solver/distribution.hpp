@@ -14,6 +14,20 @@
 
 namespace sph {
 
+// What a particle costs a step against a fluid particle: what its pairs cost. A wall's pairs are
+// its fluid neighbours alone (solver/boundary_lists.hpp): near the water about a quarter of a
+// fluid particle's, above it none. At one spacing the fluid particles cost alike. The partition
+// balances these weights.
+inline double particle_cost(ParticleKind kind) { return kind == ParticleKind::fluid ? 1.0 : 0.25; }
+
+// A process's part of a run over `processes`, as the partition would make it (recursive
+// coordinate bisection of the weights): its own particles, and the halo of copies within
+// `halo_width` of its region; for sph check's estimate of the memory a process needs.
+struct ProcessShare {
+  std::size_t own = 0, halo = 0;
+};
+std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int processes, double halo_width);
+
 class Distribution {
  public:
   virtual ~Distribution() = default;
