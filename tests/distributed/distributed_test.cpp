@@ -76,13 +76,14 @@ struct Case {
 };
 
 // The serial run and the distributed one, gathered, and their difference.
-Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr) {
+Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr, std::size_t* removed = nullptr) {
   const Scene scene = parse_scene(std::string(c.yaml), "scene", c.sets);
   BuiltScene built = build_scene(scene);
   if (c.adjust) c.adjust(built.particles);
   const ParticleStore initial = built.particles;
   Solver serial(built.particles, built.solver);
   for (int k = 0; k < c.steps; ++k) serial.step();
+  if (removed) *removed = serial.removed_at_outlets();
 
   MpiDistribution distribution(MPI_COMM_WORLD);
   ParticleStore local;
@@ -133,6 +134,16 @@ TEST(Distributed, PeriodicVortexIsTheSerialRunToRoundOffAsParticlesMigrate) {
   if (processes() > 1) {
     EXPECT_GT(migrated, 50u) << "few particles crossed a cut: the test shows little migration";
   }
+}
+
+// The tank drains through its outflow layer (the layer's fill a sum over the processes, fluid
+// joining it and leaving it at the processes that hold it) with AKDE's h (its mean a sum over
+// the processes).
+TEST(Distributed, TankDrainIsTheSerialRunToRoundOff) {
+  std::size_t removed = 0;
+  const Difference d = serial_against_distributed({find_builtin_scene("tank_drain")->yaml, {"parameters.resolution=60"}, 400}, nullptr, &removed);
+  expect_round_off(d);
+  EXPECT_GT(removed, 0u) << "nothing drained: the test shows no particle leaving through the outlet";
 }
 
 // Particles of two smoothing lengths, the larger reaching further into the neighbour's region:
@@ -227,7 +238,7 @@ TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
 
 TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
   if (processes() == 1) GTEST_SKIP() << "one process runs every scene";
-  const Scene scene = parse_scene(std::string(find_builtin_scene("tank_drain")->yaml), "tank_drain", {});
+  const Scene scene = parse_scene(std::string(find_builtin_scene("channel")->yaml), "channel", {});
   RunOptions options;
   options.write_files = false;
   options.progress = false;
@@ -235,9 +246,9 @@ TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
   options.distribution = &distribution;
   try {
     run_scene(scene, options);
-    ADD_FAILURE() << "the tank drain ran over processes";
+    ADD_FAILURE() << "the channel ran over processes";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("outlets"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("openings"), std::string::npos) << e.what();
   }
 }
 

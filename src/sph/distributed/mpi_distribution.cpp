@@ -36,11 +36,8 @@ void MpiDistribution::refuse_unsupported(const SolverOptions& o) const {
     if (asked) what += (what.empty() ? "" : ", ") + std::string(feature);
   };
   refuse(o.refinement.has_value(), "refinement (a split particle's new ids must be unique over the processes)");
-  refuse(!o.outlets.empty(), "outlets");
   refuse(!o.openings.empty(), "openings");
   refuse(o.time_bins.has_value(), "time_bins");
-  refuse(o.escaped == EscapePolicy::remove, "escaped: remove");
-  refuse(o.smoothing_length.form == SmoothingLengthForm::akde, "smoothing_length: akde (its mean over every particle)");
   if (!what.empty())
     throw std::invalid_argument("this scene asks for what does not run over processes yet: " + what + "; run it with one process");
 }
@@ -81,9 +78,12 @@ void MpiDistribution::take_options(const SolverOptions& options) {
   sort_interval_ = options.sort_interval;
 }
 
-void MpiDistribution::prepare_checkpoint() {
+void MpiDistribution::prepare_checkpoint(Solver& solver) {
+  io::Archive solver_state;
+  solver.persist(solver_state);
+  std::string own_solver = solver_state.bytes();
   io::Archive mine;
-  mine(sent_, chosen_x_, chosen_y_, chosen_h_);
+  mine(sent_, chosen_x_, chosen_y_, chosen_h_, own_solver);
   int length = static_cast<int>(mine.bytes().size());
   std::vector<int> lengths(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
   MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm_);
@@ -130,8 +130,10 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
   owned_ = local.size();
   // The halo as the process had it, so that its sums run in the same order.
   io::Archive state(checkpoint_states_[static_cast<std::size_t>(rank_)], "the checkpoint's halo of process " + std::to_string(rank_));
-  state(sent_, chosen_x_, chosen_y_, chosen_h_);
+  std::string own_solver;
+  state(sent_, chosen_x_, chosen_y_, chosen_h_, own_solver);
   state.expect_end();
+  resumed_solver_ = io::Archive(std::move(own_solver), "the checkpoint's solver of process " + std::to_string(rank_));
   const auto within = [&](const std::vector<std::uint32_t>& list) {
     return std::all_of(list.begin(), list.end(), [&](std::uint32_t i) { return i < owned_; });
   };
@@ -212,13 +214,17 @@ void MpiDistribution::send_halo(ParticleStore& local, bool in_place) {
   else append_packed(local, received);
 }
 
-bool MpiDistribution::halo_expired(const ParticleStore& local, std::size_t steps) {
+bool MpiDistribution::halo_expired(const ParticleStore& local, std::size_t steps, bool changed) {
   if (sort_interval_ > 0 && steps % static_cast<std::size_t>(sort_interval_) == 0) return true;  // the same on every process
   // The farthest any own particle moved, and how much further the halo's chains reach as h grows.
-  double moved = 0.0;
-  for (std::size_t i = 0; i < owned_; ++i) moved = std::max(moved, std::hypot(local.x[i] - chosen_x_[i], local.y[i] - chosen_y_[i]));
-  double reach[2] = {moved, max_h(local, owned_)};
-  MPI_Allreduce(MPI_IN_PLACE, reach, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  double moved2 = 0.0;
+  for (std::size_t i = 0; i < owned_; ++i) {
+    const double dx = local.x[i] - chosen_x_[i], dy = local.y[i] - chosen_y_[i];
+    moved2 = std::max(moved2, dx * dx + dy * dy);
+  }
+  double reach[3] = {std::sqrt(moved2), max_h(local, owned_), changed ? 1.0 : 0.0};
+  MPI_Allreduce(MPI_IN_PLACE, reach, 3, MPI_DOUBLE, MPI_MAX, comm_);
+  if (reach[2] > 0.0) return true;  // the copies of the changed set are not where the halo holds them
   const double growth = static_cast<double>(halo_depth_) * support_ * std::max(0.0, reach[1] - chosen_h_);
   // A pair of particles closes in by twice what each moved; the margin is one support.
   return 2.0 * reach[0] + growth > support_ * chosen_h_ || !(reach[0] >= 0.0);
@@ -236,8 +242,8 @@ void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports)
   make_halo(local);
 }
 
-void MpiDistribution::exchange(ParticleStore& local, std::size_t steps) {
-  if (!halo_expired(local, steps)) {
+void MpiDistribution::exchange(ParticleStore& local, std::size_t steps, bool changed) {
+  if (!halo_expired(local, steps, changed)) {
     send_halo(local, true);
     ++refreshes_;
     return;
@@ -270,15 +276,17 @@ StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double ma
   StepReport report{dts[first], static_cast<TimeStepLimit>(limits[first])};
   if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
   std::string failure;
+  solver.set_own_particles(owned_);
   try {
     solver.step(report.dt);
   } catch (const SimulationError& e) {
     failure = e.what();
   }
+  owned_ = solver.own_particles();  // less what its outlets took
   const Clock::time_point stepped = Clock::now();
   agree_on_failure(failure);  // the first collective after the step: where the faster processes wait
   const Clock::time_point began = Clock::now();
-  exchange(local, solver.steps());
+  exchange(local, solver.steps(), solver.changed_particles());
   wait_seconds_ += std::chrono::duration<double>(began - stepped).count();
   exchange_seconds_ += std::chrono::duration<double>(Clock::now() - began).count();
   return report;

@@ -8,7 +8,8 @@
 //
 // The halo's last support is a margin for what moves: the copies a process sends are kept, and
 // after a step only their values are sent again, in place, until a particle has moved half the
-// margin (its h growth counted) or the own particles are re-sorted. Then the halo is dropped,
+// margin (its h growth counted), the own particles are re-sorted, or a process's set of them
+// changed (an outlet took some). Then the halo is dropped,
 // particles that left their region (Zoltan's cuts) move to their new process, the plane is cut
 // anew when the heaviest process carries more than `rebalance_threshold` times the mean, and the
 // halo is chosen again. Between those the particles stand where the solver's kept neighbour
@@ -44,7 +45,9 @@ class MpiDistribution final : public Distribution {
   double sum(double value) override;
   bool first_says(bool value) override;
   void summarise(Json::Value& summary) override;
-  void prepare_checkpoint() override;
+  void prepare_checkpoint(Solver& solver) override;
+  io::Archive& resumed_solver_state() override { return resumed_solver_; }
+  std::size_t own_particles() const override { return owned_; }
 
   // This process's own particles: local[0, owned()) (the rest is halo).
   std::size_t owned() const { return owned_; }
@@ -52,8 +55,9 @@ class MpiDistribution final : public Distribution {
   std::size_t migrated_in() const { return migrated_in_; }
 
  private:
-  // The halo dropped, the leavers migrated, the plane cut anew if uneven, the halo made again.
-  void exchange(ParticleStore& local, std::size_t steps);
+  // The halo dropped, the leavers migrated, the plane cut anew if uneven, the halo made again;
+  // `changed`: this process's solver changed its own particles' set.
+  void exchange(ParticleStore& local, std::size_t steps, bool changed);
   void drop_halo(ParticleStore& local);
   void take_options(const SolverOptions& options);
   // Re-sorts the own particles (no halo then) into cell order, every sort_interval steps.
@@ -64,7 +68,7 @@ class MpiDistribution final : public Distribution {
   // The kept copies' values, appended as a new halo or written over the halo in place.
   void send_halo(ParticleStore& local, bool in_place);
   // Whether a particle has moved half the margin since the halo was chosen, or the sort is due.
-  bool halo_expired(const ParticleStore& local, std::size_t steps);
+  bool halo_expired(const ParticleStore& local, std::size_t steps, bool changed);
   // Sends each process its bytes, returns what the others sent, in process order.
   std::vector<std::byte> all_to_all(const std::vector<std::vector<std::byte>>& outgoing);
   // One process's error, said on every process (SimulationError), or nothing.
@@ -85,7 +89,8 @@ class MpiDistribution final : public Distribution {
   std::vector<std::vector<std::uint32_t>> sent_;
   std::vector<double> chosen_x_, chosen_y_;
   double chosen_h_ = 0.0;
-  std::vector<std::string> checkpoint_states_;  // the first process's: each process's kept halo
+  std::vector<std::string> checkpoint_states_;  // the first process's: each process's kept halo and solver
+  io::Archive resumed_solver_;
   // What summary.json reports.
   // The exchanges' time, and the time waiting at the end of a step for the slowest process.
   double exchange_seconds_ = 0.0, wait_seconds_ = 0.0, imbalance_ = 1.0;

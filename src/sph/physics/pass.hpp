@@ -3,6 +3,10 @@
 // holds an ordered list of them built once from the scene; a disabled option is simply not in the
 // list. Options a pass depends on are template parameters, bound when it is made.
 
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <limits>
 #include <string_view>
 
 #include "sph/neighbours/neighbour_list.hpp"
@@ -10,6 +14,17 @@
 #include "sph/physics/pair_traversal.hpp"
 
 namespace sph {
+
+// Which of a store's particles are the solver's own: in a run over processes the first `count`
+// (the rest are copies of other processes' particles, a halo), and `sum` adds a value over the
+// processes. What reduces over every particle (AKDE's mean, an outflow layer's fill) reads only
+// these and sums; what changes the particle set (outlets) changes only these.
+struct OwnParticles {
+  std::size_t count = std::numeric_limits<std::size_t>::max();  // every particle
+  std::function<double(double)> sum;                            // none: one process
+  std::size_t of(std::size_t n) const { return std::min(count, n); }
+  double total(double value) const { return sum ? sum(value) : value; }
+};
 
 class Pass {
  public:

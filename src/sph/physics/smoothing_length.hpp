@@ -86,21 +86,23 @@ class AkdePilotDensityPass final : public Pass {
 // AKDE's new h from the pilot density.
 class AkdeSmoothingLengthPass final : public Pass {
  public:
-  AkdeSmoothingLengthPass(double k, double eps, const std::vector<double>& pilot) : k_(k), eps_(eps), pilot_(pilot) {}
+  AkdeSmoothingLengthPass(double k, double eps, const std::vector<double>& pilot, const OwnParticles& own)
+      : k_(k), eps_(eps), pilot_(pilot), own_(own) {}
   std::string_view name() const override { return "akde_smoothing_length"; }
   bool reads_neighbours() const override { return false; }  // the pilot density (and its mean over all particles)
   void run(ParticleStore& s, const NeighbourList&) override {
     const std::size_t n = s.size();
-    // The geometric mean, summed in index order: the same on any number of threads.
-    double log_sum = 0.0;
-    std::size_t fluid = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    // The geometric mean of the fluid's, summed in index order: the same on any number of threads.
+    double log_sum = 0.0, fluid = 0.0;
+    for (std::size_t i = 0; i < own_.of(n); ++i)
       if (s.kind[i] == ParticleKind::fluid) {
         log_sum += std::log(pilot_[i]);
-        ++fluid;
+        fluid += 1.0;
       }
-    if (fluid == 0) return;
-    const double g = std::exp(log_sum / static_cast<double>(fluid));
+    log_sum = own_.total(log_sum);
+    fluid = own_.total(fluid);
+    if (fluid == 0.0) return;
+    const double g = std::exp(log_sum / fluid);
     parallel_for_particles(n, [&](std::size_t i) {
       if (s.kind[i] == ParticleKind::fluid) s.h[i] = k_ * std::pow(pilot_[i] / g, -eps_) * s.h0[i];
     });
@@ -109,6 +111,7 @@ class AkdeSmoothingLengthPass final : public Pass {
  private:
   double k_, eps_;
   const std::vector<double>& pilot_;
+  const OwnParticles& own_;
 };
 
 }  // namespace sph

@@ -281,7 +281,7 @@ class Run {
     if (options.write_files || distribution_)  // every process of a distributed run takes part in a checkpoint
       add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time(), [this] {
         gather();
-        if (distribution_) distribution_->prepare_checkpoint();
+        if (distribution_) distribution_->prepare_checkpoint(*solver_);
       });
     open_files();
   }
@@ -345,8 +345,9 @@ class Run {
   // The row of this moment, judged, and written by every output.
   void record_row() {
     gather();
+    const auto removed = static_cast<std::size_t>(total(static_cast<double>(solver_->removed_at_outlets() + solver_->removed_escaped())));
     Row row{solver_->time(), solver_->steps(), record_.last_dt(), record_.last_limit(), measure_flow(store_, neighbours(), measures_),
-            solver_->removed_at_outlets() + solver_->removed_escaped(), solver_->drained_mass(), solver_->escaped_mass(), solver_->inflow_mass(),
+            removed, total(solver_->drained_mass()), total(solver_->escaped_mass()), total(solver_->inflow_mass()),
             probe_ ? probe_->measure(store_, solver_->time()) : std::vector<double>{}};
     for (const std::string& said : record_.add(std::move(row), scene_.stability, energy_judged_))
       if (options_.progress) std::fprintf(stderr, "%ssph: %s\n", isatty(STDERR_FILENO) ? "\n" : "", said.c_str());
@@ -370,7 +371,11 @@ class Run {
     Json::Value& s = result_.summary;
     gather();
     summarise_run(scene_, *solver_, store_, record_, clock_, governor, threads, fluid_count_, wall_count_, result_, s);
-    if (distribution_ && !alone_) distribution_->summarise(s);
+    if (distribution_ && !alone_) {  // the processes' counts of their own particles, summed
+      distribution_->summarise(s);
+      for (const char* count : {"removed_at_outlets", "removed_escaped"}) s[count] = static_cast<Json::UInt64>(total(s[count].asDouble()));
+      for (const char* mass : {"drained_mass", "escaped_mass"}) s[mass] = total(s[mass].asDouble());
+    }
     const bool write_files = files_ && !result_.output_failed;
     try {
       if (write_files) folder_->check_intact();
@@ -457,8 +462,7 @@ class Run {
     if (!resumed_->has_part(processes_part))
       throw io::ArchiveError("the checkpoint is of a run of one process: resume it with one (sph resume, without mpirun)");
     restore_particles(store_, resumed_->part(particles_part));
-    return resume_distributed_solver(*distribution_, store_, local_, built_.solver, resumed_->part(processes_part),
-                                     resumed_->part(solver_part));
+    return resume_distributed_solver(*distribution_, store_, local_, built_.solver, resumed_->part(processes_part));
   }
   // The processes' particles gathered into store_, once a step, for the outputs and measures.
   void gather() {
@@ -468,6 +472,8 @@ class Run {
     gathered_ = true;
   }
   const NeighbourList& neighbours() const { return distribution_ ? gathered_neighbours_ : solver_->neighbours(); }
+  // A count of this process's own particles, over every process (on every one).
+  double total(double value) const { return distribution_ ? distribution_->sum(value) : value; }
   // A summary that says only how the run stands, until the full one replaces it at the end.
   void write_status(const char* status, const std::string& diagnosis) {
     Json::Value summary;

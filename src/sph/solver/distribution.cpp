@@ -47,10 +47,12 @@ void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts,
   bisect(s, {which.begin() + static_cast<std::ptrdiff_t>(split), which.end()}, parts - left, high, regions, members);
 }
 
-// The solver of a process: the distribution sorts the process's own particles.
-SolverOptions options_of_a_process(const SolverOptions& options) {
+// The solver of a process: its own particles, and sums over the processes; the distribution
+// sorts the own particles (the solver's sort would mix them with the halo).
+SolverOptions options_of_a_process(const SolverOptions& options, Distribution& distribution) {
   SolverOptions own = options;
-  own.sort_interval = 0;  // the solver's sort would mix the own particles with the halo
+  own.sort_interval = 0;
+  own.own = {distribution.own_particles(), [&distribution](double value) { return distribution.sum(value); }};
   return own;
 }
 
@@ -82,7 +84,7 @@ std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, con
   distribution.refuse_unsupported(options);
   constexpr std::size_t initial_halo_depth = 12;
   distribution.distribute(global, local, options, initial_halo_depth);
-  auto solver = std::make_unique<Solver>(local, options_of_a_process(options));
+  auto solver = std::make_unique<Solver>(local, options_of_a_process(options, distribution));
   if (solver->halo_depth() >= initial_halo_depth)
     throw std::logic_error("a step reaches " + std::to_string(solver->halo_depth()) + " supports, beyond the first halo");
   distribution.set_halo_depth(local, solver->halo_depth());
@@ -90,10 +92,10 @@ std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, con
 }
 
 std::unique_ptr<Solver> resume_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
-                                                  const SolverOptions& options, io::Archive& processes, io::Archive& solver) {
+                                                  const SolverOptions& options, io::Archive& processes) {
   distribution.refuse_unsupported(options);
   distribution.resume(processes, global, local, options);
-  return std::make_unique<Solver>(local, options_of_a_process(options), solver);
+  return std::make_unique<Solver>(local, options_of_a_process(options, distribution), distribution.resumed_solver_state());
 }
 
 }  // namespace sph

@@ -41,6 +41,8 @@ class Distribution {
   // with the halo.
   virtual void distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options,
                           std::size_t halo_depth) = 0;
+  // This process's own particles: the first of `local` (the rest are the halo).
+  virtual std::size_t own_particles() const = 0;
   // The halo's depth from now on, in supports (the solver's, once it is built); the halo is made
   // again from the owners' values (the solver's initial evaluation of them).
   virtual void set_halo_depth(ParticleStore& local, std::size_t supports) = 0;
@@ -52,8 +54,8 @@ class Distribution {
   // second's..., each in its own order (a checkpoint's particles, which resume() hands back).
   virtual void gather(const ParticleStore& local, ParticleStore& global) = 0;
   // Before a checkpoint, on every process (after a gather): the first process collects what
-  // persist() saves of the others.
-  virtual void prepare_checkpoint() = 0;
+  // persist() saves of the others, their solvers' states among it (each counts its own particles).
+  virtual void prepare_checkpoint(Solver& solver) = 0;
   // A checkpoint's part, on the first process: how many particles each process holds, the
   // regions, each process's halo. Loading it is resume()'s.
   virtual void persist(io::Archive& archive) = 0;
@@ -61,6 +63,8 @@ class Distribution {
   // persist(); `local` becomes this process's share, in its order then, and its halo. Refuses
   // (io::ArchiveError) a checkpoint of another number of processes.
   virtual void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) = 0;
+  // After resume(): this process's solver's state in the checkpoint.
+  virtual io::Archive& resumed_solver_state() = 0;
   // The sum over processes (counters each process keeps of its own particles).
   virtual double sum(double value) = 0;
   // The first process's value, on every process: its decisions (stop here) are every process's.
@@ -76,8 +80,8 @@ class Distribution {
 std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                  const SolverOptions& options);
 // The same, continued from a checkpoint: `global` holds its gathered particles, `processes` the
-// distribution's part, `solver` the solver's.
+// distribution's part (each process's solver state in it).
 std::unique_ptr<Solver> resume_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
-                                                  const SolverOptions& options, io::Archive& processes, io::Archive& solver);
+                                                  const SolverOptions& options, io::Archive& processes);
 
 }  // namespace sph

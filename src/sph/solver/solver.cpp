@@ -231,7 +231,7 @@ void Solver::assemble(const K& kernel) {
       group(PassGroup::pilot_density).push_back(std::make_unique<AkdePilotDensityPass<K, true>>(kernel, periodicity, pilot_));
     else
       group(PassGroup::pilot_density).push_back(std::make_unique<AkdePilotDensityPass<K, false>>(kernel, periodicity, pilot_));
-    group(PassGroup::smoothing_length).push_back(std::make_unique<AkdeSmoothingLengthPass>(h.k, h.eps, pilot_));
+    group(PassGroup::smoothing_length).push_back(std::make_unique<AkdeSmoothingLengthPass>(h.k, h.eps, pilot_, options_.own));
   }
   if (h.form == SmoothingLengthForm::density || h.form == SmoothingLengthForm::mass)
     group(PassGroup::smoothing_length).push_back(std::make_unique<DensitySmoothingLengthPass>(h.form, h.K, o.eos.rho0));
@@ -503,6 +503,7 @@ void Solver::shift_each(std::span<const double> steps) {
 
 void Solver::change_particles() {
   bool changed = false;
+  changed_particles_ = false;
   if (refinement_) {
     const std::size_t split = refinement_->split(store_, neighbours_);
     const std::size_t merged = refinement_->merge(store_, neighbours_);
@@ -513,6 +514,7 @@ void Solver::change_particles() {
   }
   changed = drain_and_remove() || changed;
   changed = openings_.exchange(store_) || changed;
+  changed_particles_ = changed;
   if (changed) build_neighbours();  // one rebuild, so that neighbours() matches the store
   // The next step's search sees the band's h; this step's pairs were those of the h before.
   if (refinement_) refinement_->grade_smoothing_length(store_, neighbours_);
@@ -582,8 +584,9 @@ void Solver::move_outflow_layers(double t0, double t1) {
     // The share of the layer the fluid fills: below 1 where the jet has contracted (a sharp-edged
     // slot's contraction coefficient is pi / (pi + 2) = 0.61, Kirchhoff).
     double mass = 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t i = 0; i < own_particles(); ++i)
       if (in_layer(i)) mass += s.m[i];
+    mass = options_.own.total(mass);
     const double filled = mass / (options_.eos.rho0 * r.width() * r.height());
     const double speed_up = 1.0 / std::clamp(filled, min_outflow_layer_fill, 1.0);
     const std::array<double, 2> mid = outlet.velocity_at(0.5 * (t0 + t1)), end = outlet.velocity_at(t1);
@@ -602,8 +605,8 @@ bool Solver::drain_and_remove() {
   const bool remove_escaped = options_.escaped == EscapePolicy::remove;
   if (options_.outlets.empty() && !remove_escaped) return false;
   ParticleStore& s = store_;
-  const std::size_t n = s.size();
-  remove_flag_.assign(n, 0);
+  const std::size_t n = own_particles();  // another process's copies are its to change
+  remove_flag_.assign(s.size(), 0);
   std::size_t drained = 0, escaped = 0, removed = 0;
   const auto outlet_at = [&](std::size_t i) -> const OutletOptions* {
     for (const OutletOptions& outlet : options_.outlets)
@@ -638,6 +641,7 @@ bool Solver::drain_and_remove() {
   removed_escaped_ += escaped;
   if (removed == 0) return false;  // fluid that joined a layer changed its kind, not the set
   s.remove_if_flagged(remove_flag_);
+  if (options_.own.count != OwnParticles{}.count) options_.own.count -= removed;  // the copies follow the own
   return true;
 }
 

@@ -141,6 +141,8 @@ struct SolverOptions {
   PairData pair_data = PairData::store;  // the pairs' kernel values: once by the search, or by every pass
   Domain domain;
   EscapePolicy escaped = EscapePolicy::stop;
+  // A run over processes (distribution.hpp): the process's own particles; by default every one.
+  OwnParticles own;
   std::vector<OutletOptions> outlets;
   std::vector<OpeningOptions> openings;  // open boundaries' buffer zones
   std::vector<WallMotion> wall_motions;
@@ -204,8 +206,14 @@ class Solver final : private StepServices {
   // fewer than the steps.
   std::size_t searches() const { return searches_; }
   double neighbour_skin() const { return skinned_ ? skinned_->skin() : 0.0; }
+  // A run over processes: the first `count` particles are this process's own from now on (the
+  // distribution's exchange changed them), and the last step changed the own particles' set
+  // (outlets, escapes), or not.
+  void set_own_particles(std::size_t count) { options_.own.count = count; }
+  std::size_t own_particles() const { return options_.own.of(store_.size()); }
+  bool changed_particles() const { return changed_particles_; }
   // Fluid particles gone so far: into an outlet (drained), or escaped under EscapePolicy::remove,
-  // and their mass.
+  // and their mass (of this process's own, in a run over processes).
   std::size_t removed_at_outlets() const { return removed_at_outlets_; }
   std::size_t removed_escaped() const { return removed_escaped_; }
   // Drained: into an outlet or out through an open boundary (net of what came back).
@@ -289,6 +297,7 @@ class Solver final : private StepServices {
   double time_ = 0.0;
   std::size_t steps_ = 0, sub_steps_ = 0, particle_evaluations_ = 0;
   bool sorted_this_step_ = true;  // the initial evaluation does not sort; step() does, every sort_interval steps
+  bool changed_particles_ = false;
   std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
   std::size_t split_count_ = 0, merge_count_ = 0, searches_ = 0;
   long double drained_mass_ = 0.0, escaped_mass_ = 0.0;  // wide, as the diagnostics' fluid mass
