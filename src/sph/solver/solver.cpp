@@ -503,7 +503,6 @@ void Solver::shift_each(std::span<const double> steps) {
 
 void Solver::change_particles() {
   bool changed = false;
-  changed_particles_ = false;
   if (refinement_) {
     const std::size_t split = refinement_->split(store_, neighbours_);
     const std::size_t merged = refinement_->merge(store_, neighbours_);

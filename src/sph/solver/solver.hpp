@@ -233,7 +233,8 @@ class Solver final : private StepServices {
   std::string_view integrator_name() const { return scheme_.name(); }
   // How many supports deep a process's halo must be (distribution.hpp): a step's traversals of the
   // pairs run one after another, each reading its neighbours' results of the one before, so a
-  // particle's step reads values from that many supports away; one more for what moves in a step.
+  // particle's step reads values from that many supports away; one more as a margin for what moves
+  // (the distribution keeps a halo until a particle has moved half of it).
   std::size_t halo_depth() const;
   std::string_view neighbour_search_name() const { return search_->name(); }
   // The wall time of each part of the steps so far (a resumed run restores its earlier sessions').
