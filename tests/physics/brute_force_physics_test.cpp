@@ -296,7 +296,7 @@ TYPED_TEST(BruteForcePhysics, AdaptiveKernelDensityEstimate) {
   const std::vector<double> h = this->reference().akde_h(1.1, 0.5);
   std::vector<double> pilot;
   AkdePilotDensityPass<TypeParam, false>(this->kernel, {}, pilot).run(s, this->neighbours);
-  AkdeSmoothingLengthPass(1.1, 0.5, pilot).run(s, this->neighbours);
+  AkdeSmoothingLengthPass(1.1, 0.5, pilot, OwnParticles{}).run(s, this->neighbours);  // every particle its own
   EXPECT_LT(relative_error(s.h, h), tolerance);
 }
 
