@@ -46,23 +46,26 @@ void MpiDistribution::distribute(const ParticleStore& global, ParticleStore& loc
                                  std::size_t halo_depth) {
   take_options(options);
   halo_depth_ = halo_depth;
-  local = ParticleStore{};
-  enable_fields_of(global, local);
-  local.set_next_id(global.next_id());
   // Every process holds every particle: each hands its slice to the first cut.
   const std::size_t n = global.size();
-  const std::size_t begin = n * static_cast<std::size_t>(rank_) / static_cast<std::size_t>(size_),
-                    end = n * static_cast<std::size_t>(rank_ + 1) / static_cast<std::size_t>(size_);
-  std::vector<std::uint32_t> slice(end - begin);
-  std::iota(slice.begin(), slice.end(), static_cast<std::uint32_t>(begin));
-  std::vector<std::byte> bytes;
-  pack_particles(global, slice, bytes);
-  append_packed(local, bytes);
-  owned_ = local.size();
+  take_range(global, n * static_cast<std::size_t>(rank_) / static_cast<std::size_t>(size_),
+             n * static_cast<std::size_t>(rank_ + 1) / static_cast<std::size_t>(size_), local);
   cut(local);
   migrate(local);
   sort_owned(local, 0);
   make_halo(local);
+}
+
+void MpiDistribution::take_range(const ParticleStore& global, std::size_t begin, std::size_t end, ParticleStore& local) {
+  local = ParticleStore{};
+  enable_fields_of(global, local);
+  local.set_next_id(global.next_id());
+  std::vector<std::uint32_t> range(end - begin);
+  std::iota(range.begin(), range.end(), static_cast<std::uint32_t>(begin));
+  std::vector<std::byte> bytes;
+  pack_particles(global, range, bytes);
+  append_packed(local, bytes);
+  owned_ = local.size();
 }
 
 void MpiDistribution::sort_owned(ParticleStore& local, std::size_t steps) {
@@ -98,7 +101,7 @@ void MpiDistribution::prepare_checkpoint(Solver& solver) {
 void MpiDistribution::persist(io::Archive& a) {
   a.section("processes");
   std::uint64_t processes = static_cast<std::uint64_t>(size_);
-  std::vector<ZoltanPartition::Region> regions = partition_->regions();
+  std::vector<Rectangle> regions = partition_->regions();
   a(processes, gathered_counts_, regions, halo_depth_, rebalances_, checkpoint_states_);
 }
 
@@ -106,7 +109,7 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
   take_options(options);
   a.section("processes");
   std::uint64_t processes = 0;
-  std::vector<ZoltanPartition::Region> regions;
+  std::vector<Rectangle> regions;
   a(processes, gathered_counts_, regions, halo_depth_, rebalances_, checkpoint_states_);
   if (processes != static_cast<std::uint64_t>(size_))
     a.refuse("a run of " + std::to_string(processes) + " processes, resumed with " + std::to_string(size_) +
@@ -119,15 +122,7 @@ void MpiDistribution::resume(io::Archive& a, const ParticleStore& global, Partic
              std::to_string(halo_depth_) + " supports deep");
   partition_->set_regions(std::move(regions));
   const std::uint64_t begin = std::accumulate(gathered_counts_.begin(), gathered_counts_.begin() + rank_, std::uint64_t{0});
-  std::vector<std::uint32_t> mine(gathered_counts_[static_cast<std::size_t>(rank_)]);
-  std::iota(mine.begin(), mine.end(), static_cast<std::uint32_t>(begin));
-  local = ParticleStore{};
-  enable_fields_of(global, local);
-  local.set_next_id(global.next_id());
-  std::vector<std::byte> bytes;
-  pack_particles(global, mine, bytes);
-  append_packed(local, bytes);
-  owned_ = local.size();
+  take_range(global, begin, begin + gathered_counts_[static_cast<std::size_t>(rank_)], local);
   // The halo as the process had it, so that its sums run in the same order.
   io::Archive state(checkpoint_states_[static_cast<std::size_t>(rank_)], "the checkpoint's halo of process " + std::to_string(rank_));
   std::string own_solver;
@@ -278,7 +273,7 @@ StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double ma
   std::string failure;
   solver.set_own_particles(owned_);
   try {
-    solver.step(report.dt);
+    solver.step_of(report);
   } catch (const SimulationError& e) {
     failure = e.what();
   }

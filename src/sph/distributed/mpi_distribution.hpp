@@ -60,6 +60,8 @@ class MpiDistribution final : public Distribution {
   void exchange(ParticleStore& local, std::size_t steps, bool changed);
   void drop_halo(ParticleStore& local);
   void take_options(const SolverOptions& options);
+  // `local` becomes global[begin, end), every field, as this process's own particles (no halo).
+  void take_range(const ParticleStore& global, std::size_t begin, std::size_t end, ParticleStore& local);
   // Re-sorts the own particles (no halo then) into cell order, every sort_interval steps.
   void sort_owned(ParticleStore& local, std::size_t steps);
   void cut(const ParticleStore& local);

@@ -94,14 +94,14 @@ void ZoltanPartition::cut(std::span<const double> x, std::span<const double> y, 
   for (std::size_t r = 0; r < regions_.size(); ++r) {
     int dimensions = 0;
     double z0 = 0.0, z1 = 0.0;
-    Region& g = regions_[r];
+    Rectangle& g = regions_[r];
     check(Zoltan_RCB_Box(zoltan_, static_cast<int>(r), &dimensions, &g.x0, &g.y0, &z0, &g.x1, &g.y1, &z1), "Zoltan_RCB_Box");
   }
 }
 
 int ZoltanPartition::owner(double x, double y) const {
   for (std::size_t r = 0; r < regions_.size(); ++r) {
-    const Region& g = regions_[r];
+    const Rectangle& g = regions_[r];
     if (x >= g.x0 && x < g.x1 && y >= g.y0 && y < g.y1) return static_cast<int>(r);
   }
   throw std::runtime_error("a particle at (" + std::to_string(x) + ", " + std::to_string(y) + ") is in no process's region");
@@ -110,7 +110,7 @@ int ZoltanPartition::owner(double x, double y) const {
 void ZoltanPartition::processes_meeting(double x0, double y0, double x1, double y1, std::vector<int>& processes) const {
   processes.clear();
   for (std::size_t r = 0; r < regions_.size(); ++r) {
-    const Region& g = regions_[r];
+    const Rectangle& g = regions_[r];
     if (x1 >= g.x0 && x0 < g.x1 && y1 >= g.y0 && y0 < g.y1) processes.push_back(static_cast<int>(r));
   }
 }

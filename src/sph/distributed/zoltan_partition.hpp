@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "sph/geometry/shapes.hpp"
+
 struct Zoltan_Struct;
 
 namespace sph {
@@ -30,12 +32,9 @@ class ZoltanPartition {
   void processes_meeting(double x0, double y0, double x1, double y1, std::vector<int>& processes) const;
 
   // Each process's region, [x0, x1) x [y0, y1).
-  struct Region {
-    double x0, y0, x1, y1;
-  };
-  const std::vector<Region>& regions() const { return regions_; }
+  const std::vector<Rectangle>& regions() const { return regions_; }
   // A checkpoint's regions, in place of a cut.
-  void set_regions(std::vector<Region> regions) { regions_ = std::move(regions); }
+  void set_regions(std::vector<Rectangle> regions) { regions_ = std::move(regions); }
 
  private:
   struct Objects {
@@ -44,7 +43,7 @@ class ZoltanPartition {
   };
   Zoltan_Struct* zoltan_ = nullptr;
   Objects objects_;
-  std::vector<Region> regions_;
+  std::vector<Rectangle> regions_;
 };
 
 }  // namespace sph

@@ -468,10 +468,17 @@ class Run {
   void gather() {
     if (!distribution_ || gathered_ || alone_) return;
     distribution_->gather(local_, store_);
-    search_neighbours(store_, built_.solver, gathered_neighbours_);
     gathered_ = true;
+    searched_gathered_ = false;
   }
-  const NeighbourList& neighbours() const { return distribution_ ? gathered_neighbours_ : solver_->neighbours(); }
+  // The measures' lists: the solver's, or the gathered particles', searched when first asked for
+  // (a probe sample or a picture needs none).
+  const NeighbourList& neighbours() {
+    if (!distribution_) return solver_->neighbours();
+    if (!searched_gathered_) search_neighbours(store_, built_.solver, gathered_neighbours_);
+    searched_gathered_ = true;
+    return gathered_neighbours_;
+  }
   // A count of this process's own particles, over every process (on every one).
   double total(double value) const { return distribution_ ? distribution_->sum(value) : value; }
   // A summary that says only how the run stands, until the full one replaces it at the end.
@@ -495,7 +502,7 @@ class Run {
   Distribution* const distribution_ = options_.distribution && options_.distribution->size() > 1 ? options_.distribution : nullptr;
   ParticleStore local_;
   NeighbourList gathered_neighbours_;
-  bool gathered_ = false;
+  bool gathered_ = false, searched_gathered_ = false;
   bool alone_ = false;  // this process failed on its own: the others wait in a step, so nothing is gathered
   const std::unique_ptr<Solver> solver_ = start_solver();
   const std::unique_ptr<AnalysisProbe> probe_ = make_analysis_probe(scene_);

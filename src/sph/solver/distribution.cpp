@@ -11,13 +11,9 @@ namespace sph {
 
 namespace {
 
-struct Box {
-  double x0, y0, x1, y1;
-};
-
 // Bisects the particles `which` into `parts` regions inside `box`: along the box's longer side,
 // at the weight that gives each side its share, as Zoltan's RCB does.
-void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts, Box box, std::vector<Box>& regions,
+void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts, Rectangle box, std::vector<Rectangle>& regions,
             std::vector<std::vector<std::uint32_t>>& members) {
   if (parts == 1 || which.empty()) {
     for (int k = 0; k < parts; ++k) {
@@ -40,7 +36,7 @@ void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts,
   std::size_t split = 0;
   while (split < which.size() && weight + particle_cost(s.kind[which[split]]) <= wanted) weight += particle_cost(s.kind[which[split++]]);
   const double cut = split < which.size() ? c[which[split]] : (along_x ? x1 : y1);
-  Box low = box, high = box;
+  Rectangle low = box, high = box;
   (along_x ? low.x1 : low.y1) = cut;
   (along_x ? high.x0 : high.y0) = cut;
   bisect(s, {which.begin(), which.begin() + static_cast<std::ptrdiff_t>(split)}, left, low, regions, members);
@@ -62,7 +58,7 @@ std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int proces
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<std::uint32_t> all(store.size());
   std::iota(all.begin(), all.end(), 0u);
-  std::vector<Box> regions;
+  std::vector<Rectangle> regions;
   std::vector<std::vector<std::uint32_t>> members;
   bisect(store, std::move(all), processes, {-inf, -inf, inf, inf}, regions, members);
   std::vector<ProcessShare> shares(regions.size());
@@ -70,7 +66,7 @@ std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int proces
   for (std::size_t p = 0; p < regions.size(); ++p)
     for (std::size_t q = 0; q < regions.size(); ++q) {
       if (p == q) continue;
-      const Box& g = regions[q];
+      const Rectangle& g = regions[q];
       for (const std::uint32_t i : members[p])
         if (store.x[i] + halo_width >= g.x0 && store.x[i] - halo_width < g.x1 && store.y[i] + halo_width >= g.y0 &&
             store.y[i] - halo_width < g.y1)

@@ -525,9 +525,14 @@ StepReport Solver::step(double max_dt) {
   profile_.time(StepProfile::time_step, [&] { choice = choose_time_step(store_, options_.time_step, options_.eos); });
   StepReport report{choice.dt, choice.limit};
   if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
+  return step_of(report);
+}
+
+StepReport Solver::step_of(StepReport report) {
+  if (options_.time_bins) throw std::logic_error("Solver::step_of: time bins choose their own steps");
   if (!(report.dt > 0.0) || !std::isfinite(report.dt)) {
     std::ostringstream os;
-    os << "time step became " << report.dt << " (limit: " << to_string(choice.limit) << ") at t = " << time_;
+    os << "time step became " << report.dt << " (limit: " << to_string(report.limit) << ") at t = " << time_;
     throw SimulationError(os.str());
   }
   sorted_this_step_ = false;

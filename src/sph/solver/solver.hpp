@@ -191,6 +191,9 @@ class Solver final : private StepServices {
   // value goes non-finite or a fluid particle leaves the domain; the store then holds the state
   // that failed the check.
   StepReport step(double max_dt = std::numeric_limits<double>::infinity());
+  // One step of a length chosen elsewhere (the step a distributed run's processes agreed on), the
+  // same way; not with time bins.
+  StepReport step_of(StepReport report);
 
   double time() const { return time_; }
   // Steps so far; with time bins, coarse steps, and sub_steps() counts their sub-steps.
