@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The run over processes as a user starts it: mpirun -np 2 sph run dam_break writes one output, the
-# serial run's numbers to round-off, and so does the tank drain through its outlet; a scene that
-# does not run over processes yet, and a command that does not, are refused by name; a paused run
-# resumes at as many processes.
+# serial run's numbers to round-off, and so do the tank drain through its outlet and the channel
+# through its inlet and outlet (what crossed each counted as serially); a scene that does not run
+# over processes yet (time bins), and a command that does not, are refused by name; a paused run
+# resumes at as many processes, or alone.
 # Usage: distributed_cli_test.sh PATH_TO_SPH MPIEXEC
 set -uo pipefail
 sph=$1 mpiexec=$2
@@ -22,17 +23,22 @@ compare_rows() {
 import csv, sys
 a, b = (list(csv.reader(open(p))) for p in sys.argv[1:3])
 assert a[0] == b[0] and len(a) == len(b), "other columns or rows"
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+scale = [max((abs(number(r[k]) or 0.0) for r in a[1:]), default=0.0) for k in range(len(a[0]))]
 for ra, rb in zip(a[1:], b[1:]):
-    for name, x, y in zip(a[0], ra, rb):
-        try:
-            x, y = float(x), float(y)
-        except ValueError:
+    for k, (name, x, y) in enumerate(zip(a[0], ra, rb)):
+        if number(x) is None:
             assert x == y, name
             continue
-        assert abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-300), f"{name}: {x} against {y}"
+        assert abs(number(x) - number(y)) <= 1e-9 * max(scale[k], 1e-300), f"{name}: {x} against {y}"
 PY
 }
-# Every number of every row, the serial run's to 1e-9 of its size (the sums' order differs).
+# Every number of every row, the serial run's to 1e-9 of its column's largest (the sums' order
+# differs: a measure of round-off size, the density noise at rest, differs in its own size).
 compare_rows "$work/serial/diagnostics.csv" "$work/two/diagnostics.csv" || fail "diagnostics.csv differs from the serial run's"
 tank=(--set resolution=60 --set end_time=0.04 --set pictures=[] --set vtk=off --quiet --threads 1)
 "$sph" run tank_drain "${tank[@]}" --out "$work/tank1" 2>/dev/null || fail "the serial tank drain"
@@ -41,8 +47,22 @@ compare_rows "$work/tank1/diagnostics.csv" "$work/tank2/diagnostics.csv" || fail
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['removed_at_outlets'] > 0, s['removed_at_outlets']" "$work/tank2/summary.json" ||
   fail "the tank drain over two processes drained nothing"
 
-"${two[@]}" "$sph" run channel --set end_time=0.01 --quiet --out "$work/channel" 2>"$work/channel.err"
-[ $? -ne 0 ] && grep -q "does not run over processes yet: openings" "$work/channel.err" || fail "the channel's openings were not refused: $(tail -2 "$work/channel.err")"
+channel=(--set resolution=10 --set c0=10*U --set end_time=1.0 --set pictures=[] --set vtk=off --quiet --threads 1)
+"$sph" run channel "${channel[@]}" --out "$work/channel1" 2>/dev/null || fail "the serial channel"
+"${two[@]}" "$sph" run channel "${channel[@]}" --out "$work/channel2" 2>"$work/channel2.err" || fail "the channel over two processes: $(tail -3 "$work/channel2.err")"
+compare_rows "$work/channel1/diagnostics.csv" "$work/channel2/diagnostics.csv" || fail "the channel's diagnostics.csv differs from the serial run's"
+python3 - "$work/channel1/summary.json" "$work/channel2/summary.json" <<'PY' || fail "the channel's openings over two processes did not count what the serial run's did"
+import json, sys
+one, two = (json.load(open(f))["openings"] for f in sys.argv[1:])
+assert one["inlet"]["particles_in"] > 0 and one["outlet"]["particles_out"] > 0, one
+for name in one:
+    for key in ("particles_in", "particles_out"):
+        assert one[name][key] == two[name][key], (name, key, one[name][key], two[name][key])
+    for key in ("mass_in", "mass_out"):
+        assert abs(one[name][key] - two[name][key]) <= 1e-12 * max(1.0, one[name][key]), (name, key)
+PY
+"${two[@]}" "$sph" run dam_break --set time_bins=on --set integrator=leapfrog --set end_time=0.01 --quiet --out "$work/bins" 2>"$work/bins.err"
+[ $? -ne 0 ] && grep -q "does not run over processes yet: time_bins" "$work/bins.err" || fail "time bins were not refused: $(tail -2 "$work/bins.err")"
 "${two[@]}" "$sph" check dam_break >/dev/null 2>"$work/check.err"
 [ $? -ne 0 ] && grep -q "only sph run and sph resume run over processes" "$work/check.err" || fail "sph check over processes was not refused"
 
@@ -52,6 +72,13 @@ cmp -s "$work/two/diagnostics.csv" "$work/paused/diagnostics.csv" || fail "the r
 "${two[@]}" "$sph" run tank_drain "${tank[@]}" --stop-at 0.02 --out "$work/tank_paused" 2>/dev/null || fail "the paused tank drain"
 "${two[@]}" "$sph" resume "$work/tank_paused" --quiet --threads 1 2>"$work/tank_resume.err" || fail "the resumed tank drain: $(tail -3 "$work/tank_resume.err")"
 cmp -s "$work/tank2/diagnostics.csv" "$work/tank_paused/diagnostics.csv" || fail "the resumed tank drain's diagnostics.csv (its drained mass among them) is not the run's in one go"
+# Resumed alone, a checkpoint of two processes continues serially with the whole run's counts (the
+# drained mass of both processes' outlets), to round-off.
+"${two[@]}" "$sph" run tank_drain "${tank[@]}" --stop-at 0.02 --out "$work/tank_alone" 2>/dev/null || fail "the paused tank drain"
+"$sph" resume "$work/tank_alone" --quiet --threads 1 2>"$work/tank_alone.err" || fail "the tank drain resumed alone: $(tail -3 "$work/tank_alone.err")"
+compare_rows "$work/tank1/diagnostics.csv" "$work/tank_alone/diagnostics.csv" || fail "the tank drain resumed alone is not the serial run"
+python3 -c "import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a['removed_at_outlets'] == b['removed_at_outlets'], (a['removed_at_outlets'], b['removed_at_outlets'])" \
+  "$work/tank1/summary.json" "$work/tank_alone/summary.json" || fail "the tank drain resumed alone lost what the other process drained"
 "$mpiexec" -np 3 --oversubscribe "$sph" run dam_break "${short[@]}" --stop-at 0.012 --out "$work/paused3" 2>/dev/null
 "${two[@]}" "$sph" resume "$work/paused3" --quiet 2>"$work/resume3.err"
 [ $? -eq 2 ] && grep -q "a run of 3 processes, resumed with 2" "$work/resume3.err" || fail "a checkpoint of 3 processes resumed with 2: $(tail -2 "$work/resume3.err")"

@@ -2,6 +2,7 @@
 // of particles at each face, and the channel that runs on what its inlet feeds it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,7 +78,8 @@ TEST(OpenBoundaries, InletRefillsItsZoneAndCountsWhatEnters) {
                           TaitEquationOfState{rho0, 10.0, 7.0, 0.0});
   openings.move(s, 0.0, 0.0);  // the buffers take the prescribed velocity
   openings.move(s, 0.0, 0.01);  // 0.5 m/s for 0.01 s: half a spacing; the front column crosses x = 0
-  EXPECT_TRUE(openings.exchange(s));
+  OwnParticles every;
+  EXPECT_TRUE(openings.exchange(s, every));
   EXPECT_EQ(s.size(), n + 20);
   EXPECT_EQ(s.count(ParticleKind::buffer), buffers);
   EXPECT_EQ(openings.flows()[0].particles_in, 20u);
@@ -87,6 +89,61 @@ TEST(OpenBoundaries, InletRefillsItsZoneAndCountsWhatEnters) {
     EXPECT_NEAR(s.x[i], -4.0 * dp, 1e-12);  // the crossed particle's place (x = 0), one zone depth back
     EXPECT_GE(s.id[i], n);
   }
+}
+
+// One process of several: its own particles are the lower half (rows below y = 0.1), the upper
+// half a halo of copies. It changes only its own: the 10 own buffer particles of the front column
+// become fluid, their refills go after the own particles and before the halo, the count of its
+// own follows; the halo's crossing particles stay as they were (their owner changes them). The
+// refills' ids are the next ids in the order of their sources' ids over every process (here the
+// other process's sources are the halo's crossing particles), as a serial run numbers them.
+TEST(OpenBoundaries, AProcessRefillsItsOwnParticlesBeforeItsHaloWithIdsAgreedOverTheProcesses) {
+  ParticleStore s = inlet_and_fluid();
+  std::vector<std::uint32_t> order;
+  for (const bool lower : {true, false})
+    for (std::uint32_t i = 0; i < s.size(); ++i)
+      if ((s.y[i] < 0.1) == lower) order.push_back(i);
+  s.reorder(order);
+  const std::size_t n = s.size(), own_count = n / 2;
+  std::vector<std::uint64_t> halo_ids(s.id.begin() + own_count, s.id.end()), others_sources;
+  for (std::size_t i = own_count; i < n; ++i)
+    if (s.kind[i] == ParticleKind::buffer && s.x[i] > -dp) others_sources.push_back(s.id[i]);
+  ASSERT_EQ(others_sources.size(), 10u);
+  OwnParticles own{own_count, nullptr, [&](std::span<const std::uint64_t> mine) {
+                     std::vector<std::uint64_t> all = others_sources;
+                     all.insert(all.end(), mine.begin(), mine.end());
+                     return all;
+                   }};
+  OpenBoundaries openings({inlet([](double, double, double) { return std::array<double, 2>{0.5, 0.0}; })}, WendlandC2{},
+                          TaitEquationOfState{rho0, 10.0, 7.0, 0.0});
+  openings.move(s, 0.0, 0.0);
+  openings.move(s, 0.0, 0.01);
+  const std::uint64_t next = s.next_id();
+  EXPECT_TRUE(openings.exchange(s, own));
+  EXPECT_EQ(s.size(), n + 10);
+  EXPECT_EQ(own.count, own_count + 10);
+  EXPECT_EQ(s.next_id(), next + 20);  // every process's refills numbered alike
+  EXPECT_EQ(std::vector<std::uint64_t>(s.id.begin() + static_cast<std::ptrdiff_t>(own.count), s.id.end()), halo_ids);
+  EXPECT_EQ(openings.flows()[0].particles_in, 10u);
+  std::vector<std::uint64_t> all_sources = others_sources;
+  for (std::size_t i = 0; i < own_count; ++i)
+    if (s.kind[i] == ParticleKind::fluid && s.x[i] < 0.5 * dp) all_sources.push_back(s.id[i]);
+  std::sort(all_sources.begin(), all_sources.end());
+  ASSERT_EQ(all_sources.size(), 20u);
+  for (std::size_t i = own_count; i < own.count; ++i) {
+    EXPECT_EQ(s.kind[i], ParticleKind::buffer);
+    EXPECT_LT(s.y[i], 0.1);
+    EXPECT_NEAR(s.x[i], -4.0 * dp, 1e-12);
+    // The source of a refill sits one zone depth ahead of it, in the same row.
+    std::uint64_t source = 0;
+    for (std::size_t j = 0; j < own_count; ++j)
+      if (std::abs(s.x[j] - (s.x[i] + 4.0 * dp)) < 0.5 * dp && std::abs(s.y[j] - s.y[i]) < 0.5 * dp) source = s.id[j];
+    const auto rank = std::lower_bound(all_sources.begin(), all_sources.end(), source) - all_sources.begin();
+    EXPECT_EQ(s.id[i], next + static_cast<std::uint64_t>(rank));
+  }
+  for (std::size_t i = own.count; i < s.size(); ++i)
+    if (std::find(others_sources.begin(), others_sources.end(), s.id[i]) != others_sources.end())
+      EXPECT_EQ(s.kind[i], ParticleKind::buffer) << "a halo particle was changed";
 }
 
 // The channel: an inlet at U (ramped), an outlet at zero pressure, 20 particles across, to

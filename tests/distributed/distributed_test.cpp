@@ -76,14 +76,16 @@ struct Case {
 };
 
 // The serial run and the distributed one, gathered, and their difference.
-Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr, std::size_t* removed = nullptr) {
+// `serial_ended` sees the serial solver at the end.
+Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr,
+                                      const std::function<void(const Solver&)>& serial_ended = {}) {
   const Scene scene = parse_scene(std::string(c.yaml), "scene", c.sets);
   BuiltScene built = build_scene(scene);
   if (c.adjust) c.adjust(built.particles);
   const ParticleStore initial = built.particles;
   Solver serial(built.particles, built.solver);
   for (int k = 0; k < c.steps; ++k) serial.step();
-  if (removed) *removed = serial.removed_at_outlets();
+  if (serial_ended) serial_ended(serial);
 
   MpiDistribution distribution(MPI_COMM_WORLD);
   ParticleStore local;
@@ -141,9 +143,29 @@ TEST(Distributed, PeriodicVortexIsTheSerialRunToRoundOffAsParticlesMigrate) {
 // the processes).
 TEST(Distributed, TankDrainIsTheSerialRunToRoundOff) {
   std::size_t removed = 0;
-  const Difference d = serial_against_distributed({find_builtin_scene("tank_drain")->yaml, {"parameters.resolution=60"}, 400}, nullptr, &removed);
+  const Difference d = serial_against_distributed({find_builtin_scene("tank_drain")->yaml, {"parameters.resolution=60"}, 400}, nullptr,
+                                                  [&](const Solver& serial) { removed = serial.removed_at_outlets(); });
   expect_round_off(d);
   EXPECT_GT(removed, 0u) << "nothing drained: the test shows no particle leaving through the outlet";
+}
+
+// The channel's inlet refills its zone and its outlet takes the fluid that leaves, each process
+// of its own particles (the refills before its halo, their ids agreed over the processes). Half a
+// plate distance long, the channel is cut along the flow at 2 processes, so both refill and drain
+// at once. With a sound speed of 10 U the inlet feeds 5 columns in 400 steps (longer, the runs part
+// by more than round-off at one process too: the sums in another order, amplified).
+TEST(Distributed, ChannelsOpeningsAreTheSerialRunToRoundOff) {
+  std::size_t entered = 0, left = 0;
+  const Difference d = serial_against_distributed({find_builtin_scene("channel")->yaml, {"parameters.resolution=10", "parameters.length=H/2", "c0=10*U"}, 400}, nullptr,
+                                                  [&](const Solver& serial) {
+                                                    for (const OpeningFlow& f : serial.openings().flows()) {
+                                                      entered += f.particles_in;
+                                                      left += f.particles_out;
+                                                    }
+                                                  });
+  expect_round_off(d);
+  EXPECT_GE(entered, 50u) << "few particles entered: the test shows little refilling";
+  EXPECT_GT(left, 10u) << "few particles left: the test shows little outflow";
 }
 
 // Particles of two smoothing lengths, the larger reaching further into the neighbour's region:
@@ -198,47 +220,57 @@ std::string file_bytes(const std::filesystem::path& path) {
 
 // A run paused with a checkpoint and resumed at as many processes writes what the run in one go
 // writes, byte for byte: each process resumes with its own particles in its own order, the
-// regions and the halo as they were.
+// regions and the halo as they were; the channel's openings with what crossed them.
 TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int id = static_cast<int>(getpid());
   MPI_Bcast(&id, 1, MPI_INT, 0, MPI_COMM_WORLD);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sph_distributed_test_" + std::to_string(id));
-  const Scene scene = parse_scene(std::string(dam_break()), "dam_break",
-                                  {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005", "pictures=[]"});
-  RunOptions options;
-  options.write_files = rank == 0;
-  options.progress = false;
-  options.adapt_threads = false;
-  options.overwrite = true;
-  const auto run = [&](const std::filesystem::path& out, double stop_at, io::Checkpoint* resume) {
-    MpiDistribution distribution(MPI_COMM_WORLD);
-    RunOptions o = options;
-    o.out_dir = out;
-    o.stop_at = stop_at;
-    o.resume = resume;
-    o.distribution = &distribution;
-    return run_scene(scene, o);
+  struct Paused {
+    const char* name;
+    std::vector<std::string> sets;
+    double stop_at;
   };
-  run(dir / "whole", std::numeric_limits<double>::infinity(), nullptr);
-  EXPECT_TRUE(run(dir / "resumed", 0.012, nullptr).paused);
-  MPI_Barrier(MPI_COMM_WORLD);  // the first process has written the checkpoint
-  Resumable resumable = read_checkpoint(dir / "resumed");
-  EXPECT_TRUE(run(dir / "resumed", std::numeric_limits<double>::infinity(), &resumable.checkpoint).diagnosis.empty());
-  if (rank == 0) {
-    for (const char* file : {"diagnostics.csv", "particles.pvd", "particles_000006.vtp"}) {
-      const std::string whole = file_bytes(dir / "whole" / file), resumed = file_bytes(dir / "resumed" / file);
-      EXPECT_FALSE(whole.empty()) << file;
-      EXPECT_TRUE(whole == resumed) << file << " differs";
+  for (const Paused& p : {Paused{"dam_break", {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005"}, 0.012},
+                          Paused{"channel", {"parameters.resolution=10", "c0=10*U", "end_time=0.6", "output_interval=0.1"}, 0.25}}) {
+    std::vector<std::string> sets = p.sets;
+    sets.push_back("pictures=[]");
+    const Scene scene = parse_scene(std::string(find_builtin_scene(p.name)->yaml), p.name, sets);
+    RunOptions options;
+    options.write_files = rank == 0;
+    options.progress = false;
+    options.adapt_threads = false;
+    options.overwrite = true;
+    const auto run = [&](const std::filesystem::path& out, double stop_at, io::Checkpoint* resume) {
+      MpiDistribution distribution(MPI_COMM_WORLD);
+      RunOptions o = options;
+      o.out_dir = out;
+      o.stop_at = stop_at;
+      o.resume = resume;
+      o.distribution = &distribution;
+      return run_scene(scene, o);
+    };
+    run(dir / "whole", std::numeric_limits<double>::infinity(), nullptr);
+    EXPECT_TRUE(run(dir / "resumed", p.stop_at, nullptr).paused) << p.name;
+    MPI_Barrier(MPI_COMM_WORLD);  // the first process has written the checkpoint
+    Resumable resumable = read_checkpoint(dir / "resumed");
+    EXPECT_TRUE(run(dir / "resumed", std::numeric_limits<double>::infinity(), &resumable.checkpoint).diagnosis.empty()) << p.name;
+    if (rank == 0) {
+      for (const char* file : {"diagnostics.csv", "particles.pvd", "particles_000006.vtp"}) {
+        const std::string whole = file_bytes(dir / "whole" / file), resumed = file_bytes(dir / "resumed" / file);
+        EXPECT_FALSE(whole.empty()) << p.name << ": " << file;
+        EXPECT_TRUE(whole == resumed) << p.name << ": " << file << " differs";
+      }
+      std::filesystem::remove_all(dir);
     }
-    std::filesystem::remove_all(dir);
+    MPI_Barrier(MPI_COMM_WORLD);
   }
 }
 
 TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
   if (processes() == 1) GTEST_SKIP() << "one process runs every scene";
-  const Scene scene = parse_scene(std::string(find_builtin_scene("channel")->yaml), "channel", {});
+  const Scene scene = parse_scene(std::string(dam_break()), "dam_break", {"time_bins=on", "integrator=leapfrog"});
   RunOptions options;
   options.write_files = false;
   options.progress = false;
@@ -246,9 +278,9 @@ TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
   options.distribution = &distribution;
   try {
     run_scene(scene, options);
-    ADD_FAILURE() << "the channel ran over processes";
+    ADD_FAILURE() << "time bins ran over processes";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("openings"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("time_bins"), std::string::npos) << e.what();
   }
 }
 

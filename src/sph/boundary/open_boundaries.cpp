@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "sph/io/archive.hpp"
@@ -166,10 +167,10 @@ void OpenBoundaries::set_state(ParticleStore& s, double t) {
       kernel_);
 }
 
-bool OpenBoundaries::exchange(ParticleStore& s) {
+bool OpenBoundaries::exchange(ParticleStore& s, OwnParticles& own) {
   if (openings_.empty()) return false;
-  const std::size_t n = s.size();
-  remove_flag_.assign(n, 0);
+  const std::size_t n = own.of(s.size());  // another process's copies are its to change
+  remove_flag_.assign(s.size(), 0);
   copies_.clear();
   copy_openings_.clear();
   bool changed = false;
@@ -219,29 +220,54 @@ bool OpenBoundaries::exchange(ParticleStore& s) {
       changed = true;
     }
   }
-  if (!copies_.empty()) {
+  // Every process takes the same ids; each refill the one of its source's rank among them all.
+  std::vector<std::uint64_t> sources(copies_.size());
+  for (std::size_t c = 0; c < copies_.size(); ++c) sources[c] = s.id[copies_[c]];
+  std::vector<std::uint64_t> every = own.every(sources);
+  if (!every.empty()) {
+    std::sort(every.begin(), every.end());
+    const std::uint64_t first_id = s.take_ids(every.size());
     const std::size_t first = s.append_copies(copies_);
-    const std::uint64_t id = s.take_ids(copies_.size());
     for (std::size_t c = 0; c < copies_.size(); ++c) {
       const std::size_t i = first + c;
       const ZoneFrame z(openings_[copy_openings_[c]]);
       s.kind[i] = ParticleKind::buffer;
-      s.id[i] = id + c;
+      s.id[i] = first_id + static_cast<std::uint64_t>(std::lower_bound(every.begin(), every.end(), sources[c]) - every.begin());
       z.shift(s.x[i], s.y[i], -z.depth());
     }
     remove_flag_.resize(s.size(), 0);
-    changed = true;
+    if (first > n && !copies_.empty()) {  // a halo follows the own particles: the refills go before it
+      order_.resize(s.size());
+      const auto own_end = order_.begin() + static_cast<std::ptrdiff_t>(n), refills_end = own_end + static_cast<std::ptrdiff_t>(copies_.size());
+      std::iota(order_.begin(), own_end, 0u);
+      std::iota(own_end, refills_end, static_cast<std::uint32_t>(first));
+      std::iota(refills_end, order_.end(), static_cast<std::uint32_t>(n));
+      s.reorder(order_);
+      std::rotate(remove_flag_.begin() + static_cast<std::ptrdiff_t>(n), remove_flag_.begin() + static_cast<std::ptrdiff_t>(first),
+                  remove_flag_.end());
+    }
+    if (own.count != OwnParticles{}.count) own.count += copies_.size();
+    changed = changed || !copies_.empty();
   }
   if (std::find(remove_flag_.begin(), remove_flag_.end(), 1) != remove_flag_.end()) {
-    s.remove_if_flagged(remove_flag_);
+    const std::size_t removed = s.remove_if_flagged(remove_flag_);
+    if (own.count != OwnParticles{}.count) own.count -= removed;  // only own particles are flagged
     changed = true;
   }
   return changed;
 }
 
-void OpenBoundaries::persist(io::Archive& archive) {
+double OpenBoundaries::reach(double h) const {
+  double deepest = 0.0;
+  for (const OpeningOptions& o : openings_)
+    if (!o.velocity || !o.pressure) deepest = std::max(deepest, ZoneFrame(o).depth());
+  return deepest > 0.0 ? 3.0 * deepest + kernel_support(kernel_) * h : 0.0;
+}
+
+void OpenBoundaries::persist(io::Archive& archive, const std::vector<OpeningFlow>* flows) {
   archive.section("openings");
-  for (OpeningFlow& f : flows_) {
+  std::vector<OpeningFlow> saved = flows && !archive.loading() ? *flows : std::vector<OpeningFlow>{};
+  for (OpeningFlow& f : flows && !archive.loading() ? saved : flows_) {
     archive(f.mass_in, f.mass_out, f.particles_in, f.particles_out);
     if (archive.loading() && !(std::isfinite(f.mass_in) && std::isfinite(f.mass_out) && f.mass_in >= 0 && f.mass_out >= 0))
       archive.refuse("an opening's flow of " + std::to_string(static_cast<double>(f.mass_in)) + " kg/m in and " +

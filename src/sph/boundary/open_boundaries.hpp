@@ -32,6 +32,7 @@
 #include "sph/particles/cell_grid.hpp"
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/equation_of_state.hpp"
+#include "sph/physics/pass.hpp"
 
 namespace sph {
 
@@ -75,15 +76,22 @@ class OpenBoundaries {
   // Moves the buffer particles from t0 to t1 with their velocity, then sets their velocity and
   // density to those of t1, prescribed or extrapolated.
   void move(ParticleStore& store, double t0, double t1);
-  // The crossings at time t: kinds changed, inlets refilled, buffer past its zone removed.
+  // The crossings at time t: kinds changed, inlets refilled, buffer past its zone removed, of the
+  // own particles (their count follows; a refill goes before the halo). A refill's id is agreed
+  // over the processes: the next ids, in the order of the ids of the particles it copies.
   // Returns whether the set of particles changed (the neighbour list is then rebuilt).
-  bool exchange(ParticleStore& store);
+  bool exchange(ParticleStore& store, OwnParticles& own);
+  // How far from a buffer particle its state reads the fluid, at smoothing length h: its mirror
+  // point (at most 1.5 zone depths past the inner face) and a support around it; 0 if every
+  // opening prescribes both quantities.
+  double reach(double h) const;
 
   const std::vector<OpeningOptions>& openings() const { return openings_; }
   const std::vector<OpeningFlow>& flows() const { return flows_; }
   double mass_in() const;
   double mass_out() const;
-  void persist(io::Archive& archive);
+  // `flows`, when given, are saved for this boundary's own (a run over processes' sums).
+  void persist(io::Archive& archive, const std::vector<OpeningFlow>* flows = nullptr);
 
  private:
   // The opening a buffer particle at p belongs to (its zone, half a zone deep either way along
@@ -101,6 +109,7 @@ class OpenBoundaries {
   std::vector<std::uint8_t> remove_flag_;
   std::vector<std::uint32_t> copies_;      // the inlet particles that became fluid this step
   std::vector<std::size_t> copy_openings_;  // and their openings
+  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace sph

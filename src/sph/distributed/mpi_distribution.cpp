@@ -22,6 +22,21 @@ double max_h(const ParticleStore& s, std::size_t count) {
   return h;
 }
 
+// Every process's `mine`, in process order, on every process; `lengths` each one's count.
+template <typename T>
+std::vector<T> all_gathered(MPI_Comm comm, std::span<const T> mine, MPI_Datatype type, std::vector<int>& lengths) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int length = static_cast<int>(mine.size());
+  lengths.resize(static_cast<std::size_t>(size));
+  std::vector<int> offsets(static_cast<std::size_t>(size));
+  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, comm);
+  std::exclusive_scan(lengths.begin(), lengths.end(), offsets.begin(), 0);
+  std::vector<T> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  MPI_Allgatherv(mine.data(), length, type, all.data(), lengths.data(), offsets.data(), type, comm);
+  return all;
+}
+
 }  // namespace
 
 MpiDistribution::MpiDistribution(MPI_Comm comm) : comm_(comm) {
@@ -36,7 +51,6 @@ void MpiDistribution::refuse_unsupported(const SolverOptions& o) const {
     if (asked) what += (what.empty() ? "" : ", ") + std::string(feature);
   };
   refuse(o.refinement.has_value(), "refinement (a split particle's new ids must be unique over the processes)");
-  refuse(!o.openings.empty(), "openings");
   refuse(o.time_bins.has_value(), "time_bins");
   if (!what.empty())
     throw std::invalid_argument("this scene asks for what does not run over processes yet: " + what + "; run it with one process");
@@ -304,15 +318,10 @@ void MpiDistribution::gather(const ParticleStore& local, ParticleStore& global) 
   std::iota(own.begin(), own.end(), 0u);
   std::vector<std::byte> mine;
   pack_particles(local, own, mine);
-  int length = static_cast<int>(mine.size());
-  std::vector<int> lengths(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
-  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, comm_);
-  std::exclusive_scan(lengths.begin(), lengths.end(), offsets.begin(), 0);
-  std::vector<std::byte> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
-  MPI_Allgatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(), MPI_BYTE, comm_);
+  std::vector<int> lengths;
   global = ParticleStore{};
   enable_fields_of(local, global);
-  append_packed(global, all);
+  append_packed(global, all_gathered<std::byte>(comm_, mine, MPI_BYTE, lengths));
   global.set_next_id(local.next_id());
   std::uint64_t count = owned_;
   gathered_counts_.resize(static_cast<std::size_t>(size_));
@@ -339,6 +348,11 @@ bool MpiDistribution::first_says(bool value) {
   int said = value ? 1 : 0;
   MPI_Bcast(&said, 1, MPI_INT, 0, comm_);
   return said != 0;
+}
+
+std::vector<std::uint64_t> MpiDistribution::concatenate(std::span<const std::uint64_t> values) {
+  std::vector<int> lengths;
+  return all_gathered(comm_, values, MPI_UINT64_T, lengths);
 }
 
 double MpiDistribution::sum(double value) {

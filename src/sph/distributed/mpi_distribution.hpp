@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "sph/distributed/zoltan_partition.hpp"
@@ -43,6 +44,7 @@ class MpiDistribution final : public Distribution {
   void persist(io::Archive& archive) override;
   void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) override;
   double sum(double value) override;
+  std::vector<std::uint64_t> concatenate(std::span<const std::uint64_t> values) override;
   bool first_says(bool value) override;
   void summarise(Json::Value& summary) override;
   void prepare_checkpoint(Solver& solver) override;

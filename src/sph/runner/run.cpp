@@ -281,7 +281,9 @@ class Run {
     if (options.write_files || distribution_)  // every process of a distributed run takes part in a checkpoint
       add_checkpoint(outputs_, std::move(parts), options.checkpoint_every, solver_->time(), [this] {
         gather();
-        if (distribution_) distribution_->prepare_checkpoint(*solver_);
+        if (!distribution_) return;
+        distribution_->prepare_checkpoint(*solver_);
+        solver_->count_over_processes();  // the solver part says the whole run's counts
       });
     open_files();
   }
@@ -375,6 +377,11 @@ class Run {
       distribution_->summarise(s);
       for (const char* count : {"removed_at_outlets", "removed_escaped"}) s[count] = static_cast<Json::UInt64>(total(s[count].asDouble()));
       for (const char* mass : {"drained_mass", "escaped_mass"}) s[mass] = total(s[mass].asDouble());
+      for (const std::string& name : s["openings"].getMemberNames()) {
+        Json::Value& o = s["openings"][name];
+        for (const char* mass : {"mass_in", "mass_out"}) o[mass] = total(o[mass].asDouble());
+        for (const char* count : {"particles_in", "particles_out"}) o[count] = static_cast<Json::UInt64>(total(o[count].asDouble()));
+      }
     }
     const bool write_files = files_ && !result_.output_failed;
     try {
@@ -404,7 +411,7 @@ class Run {
            Resumable{{}, scene_.effective_yaml, scene_.source, options_.checkpoint_every, solver_->time()}.persist(a);
          }},
         {particles_part, [this](io::Archive& a) { store_.persist(a); }},
-        {solver_part, [this](io::Archive& a) { solver_->persist(a); }}};
+        {solver_part, [this](io::Archive& a) { solver_->persist(a, distribution_ != nullptr); }}};
     if (distribution_) parts.push_back({processes_part, [this](io::Archive& a) { distribution_->persist(a); }});
     parts.insert(parts.end(), {
         {"run", [this](io::Archive& a) { record_.persist(a); }},

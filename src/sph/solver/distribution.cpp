@@ -48,7 +48,8 @@ void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts,
 SolverOptions options_of_a_process(const SolverOptions& options, Distribution& distribution) {
   SolverOptions own = options;
   own.sort_interval = 0;
-  own.own = {distribution.own_particles(), [&distribution](double value) { return distribution.sum(value); }};
+  own.own = {distribution.own_particles(), [&distribution](double value) { return distribution.sum(value); },
+             [&distribution](std::span<const std::uint64_t> values) { return distribution.concatenate(values); }};
   return own;
 }
 
@@ -78,13 +79,18 @@ std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int proces
 std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                  const SolverOptions& options) {
   distribution.refuse_unsupported(options);
-  constexpr std::size_t initial_halo_depth = 12;
-  distribution.distribute(global, local, options, initial_halo_depth);
-  auto solver = std::make_unique<Solver>(local, options_of_a_process(options, distribution));
-  if (solver->halo_depth() >= initial_halo_depth)
-    throw std::logic_error("a step reaches " + std::to_string(solver->halo_depth()) + " supports, beyond the first halo");
-  distribution.set_halo_depth(local, solver->halo_depth());
-  return solver;
+  // The solver's first evaluation reads less far than its step; a step that reads further than
+  // this first halo (deep open boundaries) is built again over a deeper one.
+  std::size_t first_depth = 12;
+  for (;;) {
+    distribution.distribute(global, local, options, first_depth);
+    auto solver = std::make_unique<Solver>(local, options_of_a_process(options, distribution));
+    if (solver->halo_depth() < first_depth) {
+      distribution.set_halo_depth(local, solver->halo_depth());
+      return solver;
+    }
+    first_depth = solver->halo_depth() + 1;
+  }
 }
 
 std::unique_ptr<Solver> resume_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,

@@ -7,6 +7,7 @@
 #include <json/value.h>
 
 #include <memory>
+#include <span>
 
 #include "sph/io/archive.hpp"
 #include "sph/particles/particle_store.hpp"
@@ -67,6 +68,9 @@ class Distribution {
   virtual io::Archive& resumed_solver_state() = 0;
   // The sum over processes (counters each process keeps of its own particles).
   virtual double sum(double value) = 0;
+  // Every process's values, in process order, on every process (the sources of new particles,
+  // whose ids the processes agree on).
+  virtual std::vector<std::uint64_t> concatenate(std::span<const std::uint64_t> values) = 0;
   // The first process's value, on every process: its decisions (stop here) are every process's.
   virtual bool first_says(bool value) = 0;
   // What summary.json says of the decomposition: processes, particles a process, halo and

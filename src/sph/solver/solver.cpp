@@ -349,15 +349,30 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
 
 Solver::~Solver() = default;
 
-void Solver::persist(io::Archive& archive) {
+void Solver::count_over_processes() {
+  const OwnParticles& own = options_.own;
+  const auto total = [&](auto count) { return static_cast<decltype(count)>(own.total(static_cast<double>(count))); };
+  over_processes_ = {total(particle_evaluations_), total(removed_at_outlets_), total(removed_escaped_), total(split_count_),
+                     total(merge_count_), total(drained_mass_), total(escaped_mass_), openings_.flows()};
+  for (OpeningFlow& f : over_processes_.flows) f = {total(f.mass_in), total(f.mass_out), total(f.particles_in), total(f.particles_out)};
+}
+
+void Solver::persist(io::Archive& archive, bool over_processes) {
   archive.section("solver");
-  archive(time_, steps_, sub_steps_, particle_evaluations_, removed_at_outlets_, removed_escaped_, split_count_, merge_count_, drained_mass_, escaped_mass_);
+  if (over_processes && !archive.loading()) {
+    Counts c = over_processes_;
+    archive(time_, steps_, sub_steps_, c.particle_evaluations, c.removed_at_outlets, c.removed_escaped, c.split, c.merged,
+            c.drained_mass, c.escaped_mass);
+  } else {
+    archive(time_, steps_, sub_steps_, particle_evaluations_, removed_at_outlets_, removed_escaped_, split_count_, merge_count_,
+            drained_mass_, escaped_mass_);
+  }
   if (archive.loading() && !(std::isfinite(time_) && time_ >= 0.0 && std::isfinite(drained_mass_) && std::isfinite(escaped_mass_)))
     archive.refuse("the time " + std::to_string(time_) + " s and drained masses " + std::to_string(drained_mass_) + ", " +
                    std::to_string(escaped_mass_));
   scheme_.persist(archive);
   moving_walls_.persist(archive);
-  if (!openings_.empty()) openings_.persist(archive);
+  if (!openings_.empty()) openings_.persist(archive, over_processes ? &over_processes_.flows : nullptr);
   if (refinement_) refinement_->persist(archive);
 }
 
@@ -402,7 +417,11 @@ std::size_t Solver::halo_depth() const {
     if (stage.kind != StageKind::evaluate) continue;
     for (const auto& pass : groups_[static_cast<std::size_t>(stage.group)]) traversals += pass->reads_neighbours() ? 1 : 0;
   }
-  return traversals + 1;
+  // A buffer particle's state, extrapolated, reads the fluid around its mirror point.
+  const double h_max = store_.empty() ? 0.0 : *std::max_element(store_.h.begin(), store_.h.end());
+  const double reach = openings_.reach(h_max);
+  const auto openings = static_cast<std::size_t>(reach > 0.0 ? std::ceil(reach / (support_ * h_max)) : 0.0);
+  return traversals + openings + 1;
 }
 
 void search_neighbours(const ParticleStore& store, const SolverOptions& options, NeighbourList& list) {
@@ -512,7 +531,7 @@ void Solver::change_particles() {
     if (changed) wrap_periodic();  // a merged particle sits at its group's centre of mass
   }
   changed = drain_and_remove() || changed;
-  changed = openings_.exchange(store_) || changed;
+  changed = openings_.exchange(store_, options_.own) || changed;
   changed_particles_ = changed;
   if (changed) build_neighbours();  // one rebuild, so that neighbours() matches the store
   // The next step's search sees the band's h; this step's pairs were those of the h before.

@@ -184,8 +184,13 @@ class Solver final : private StepServices {
   Solver(ParticleStore& store, SolverOptions options, io::Archive& state);
   ~Solver() override;
 
-  // Saves the solver's own state (a checkpoint's part, after the store's).
-  void persist(io::Archive& archive);
+  // Saves the solver's own state (a checkpoint's part, after the store's). `over_processes`: with
+  // the counters (particles removed, split, what crossed each opening...) summed over the processes
+  // when count_over_processes() was last called, so that the part a run over processes writes is
+  // the whole run's, which a serial resume continues from.
+  void persist(io::Archive& archive, bool over_processes = false);
+  // The counters' sums over the processes (OwnParticles::sum), for persist(); every process calls it.
+  void count_over_processes();
 
   // One time step, at most max_dt long (to land on output times). Throws SimulationError when a
   // value goes non-finite or a fluid particle leaves the domain; the store then holds the state
@@ -236,8 +241,9 @@ class Solver final : private StepServices {
   std::string_view integrator_name() const { return scheme_.name(); }
   // How many supports deep a process's halo must be (distribution.hpp): a step's traversals of the
   // pairs run one after another, each reading its neighbours' results of the one before, so a
-  // particle's step reads values from that many supports away; one more as a margin for what moves
-  // (the distribution keeps a halo until a particle has moved half of it).
+  // particle's step reads values from that many supports away; an open boundary's buffer reads the
+  // fluid about its mirror point (OpenBoundaries::reach, at the present largest h); one more as a
+  // margin for what moves (the distribution keeps a halo until a particle has moved half of it).
   std::size_t halo_depth() const;
   std::string_view neighbour_search_name() const { return search_->name(); }
   // The wall time of each part of the steps so far (a resumed run restores its earlier sessions').
@@ -305,6 +311,12 @@ class Solver final : private StepServices {
   std::size_t removed_at_outlets_ = 0, removed_escaped_ = 0;
   std::size_t split_count_ = 0, merge_count_ = 0, searches_ = 0;
   long double drained_mass_ = 0.0, escaped_mass_ = 0.0;  // wide, as the diagnostics' fluid mass
+  // The counters summed over the processes (count_over_processes).
+  struct Counts {
+    std::size_t particle_evaluations = 0, removed_at_outlets = 0, removed_escaped = 0, split = 0, merged = 0;
+    long double drained_mass = 0.0, escaped_mass = 0.0;
+    std::vector<OpeningFlow> flows;
+  } over_processes_;
   StepProfile profile_;
 };
 
