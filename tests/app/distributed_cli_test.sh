@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The run over processes as a user starts it: mpirun -np 2 sph run dam_break writes one output, the
-# serial run's numbers to round-off, and so do the tank drain through its outlet and the channel
-# through its inlet and outlet (what crossed each counted as serially); a scene that does not run
+# serial run's numbers to round-off, and so do the tank drain through its outlet (refined too) and
+# the channel through its inlet and outlet (what crossed each counted as serially); a scene that does not run
 # over processes yet (time bins), and a command that does not, are refused by name; a paused run
 # resumes at as many processes, or alone.
 # Usage: distributed_cli_test.sh PATH_TO_SPH MPIEXEC
@@ -47,6 +47,17 @@ compare_rows "$work/tank1/diagnostics.csv" "$work/tank2/diagnostics.csv" || fail
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['removed_at_outlets'] > 0, s['removed_at_outlets']" "$work/tank2/summary.json" ||
   fail "the tank drain over two processes drained nothing"
 
+# Refined near the plate and the drain: each split and merge counted once, over both processes.
+refined=("${tank[@]}" --set "refinement={near: [{wall: plate, distance: 0.01}, {outlet: drain, distance: 0.01}], merge: on}")
+"$sph" run tank_drain "${refined[@]}" --out "$work/refined1" 2>/dev/null || fail "the serial refined tank drain"
+"${two[@]}" "$sph" run tank_drain "${refined[@]}" --out "$work/refined2" 2>"$work/refined2.err" || fail "the refined tank drain over two processes: $(tail -3 "$work/refined2.err")"
+python3 - "$work/refined1/summary.json" "$work/refined2/summary.json" <<'PY' || fail "the refined tank drain over two processes did not count what the serial run did"
+import json, sys
+one, two = (json.load(open(f)) for f in sys.argv[1:])
+assert one["refinement"]["split_particles"] > 0, one["refinement"]
+assert one["refinement"] == two["refinement"], (one["refinement"], two["refinement"])
+assert one["removed_at_outlets"] == two["removed_at_outlets"] and one["steps"] == two["steps"]
+PY
 channel=(--set resolution=10 --set c0=10*U --set end_time=1.0 --set pictures=[] --set vtk=off --quiet --threads 1)
 "$sph" run channel "${channel[@]}" --out "$work/channel1" 2>/dev/null || fail "the serial channel"
 "${two[@]}" "$sph" run channel "${channel[@]}" --out "$work/channel2" 2>"$work/channel2.err" || fail "the channel over two processes: $(tail -3 "$work/channel2.err")"

@@ -141,9 +141,11 @@ TEST(OpenBoundaries, AProcessRefillsItsOwnParticlesBeforeItsHaloWithIdsAgreedOve
     const auto rank = std::lower_bound(all_sources.begin(), all_sources.end(), source) - all_sources.begin();
     EXPECT_EQ(s.id[i], next + static_cast<std::uint64_t>(rank));
   }
-  for (std::size_t i = own.count; i < s.size(); ++i)
-    if (std::find(others_sources.begin(), others_sources.end(), s.id[i]) != others_sources.end())
+  for (std::size_t i = own.count; i < s.size(); ++i) {
+    if (std::find(others_sources.begin(), others_sources.end(), s.id[i]) != others_sources.end()) {
       EXPECT_EQ(s.kind[i], ParticleKind::buffer) << "a halo particle was changed";
+    }
+  }
 }
 
 // The channel: an inlet at U (ramped), an outlet at zero pressure, 20 particles across, to

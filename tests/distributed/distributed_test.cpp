@@ -49,6 +49,7 @@ void order_by_id(ParticleStore& s) {
 struct Difference {
   double position = 0.0, velocity = 0.0, density = 0.0;
   bool same_particles = true;
+  std::size_t serial = 0, distributed = 0, ids_apart = 0;  // the particles of each, and the ids one has and the other not
 };
 
 Difference difference(ParticleStore a, ParticleStore b, double dp) {
@@ -56,7 +57,14 @@ Difference difference(ParticleStore a, ParticleStore b, double dp) {
   order_by_id(b);
   Difference d;
   d.same_particles = a.id == b.id;
-  if (!d.same_particles) return d;
+  d.serial = a.size();
+  d.distributed = b.size();
+  if (!d.same_particles) {
+    std::vector<std::uint64_t> apart;
+    std::set_symmetric_difference(a.id.begin(), a.id.end(), b.id.begin(), b.id.end(), std::back_inserter(apart));
+    d.ids_apart = apart.size();
+    return d;
+  }
   double speed = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) speed = std::max(speed, std::hypot(a.vx[i], a.vy[i]));
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -90,7 +98,7 @@ Difference serial_against_distributed(const Case& c, std::size_t* migrated = nul
   MpiDistribution distribution(MPI_COMM_WORLD);
   ParticleStore local;
   const auto solver = start_distributed_solver(distribution, initial, local, built.solver);
-  if (c.halo_depth > 0) distribution.set_halo_depth(local, c.halo_depth);
+  if (c.halo_depth > 0) distribution.set_halo_depth(local, c.halo_depth, solver->own_particles());
   for (int k = 0; k < c.steps; ++k) distribution.step(*solver, local, std::numeric_limits<double>::infinity());
   if (c.halo_depth == 0) {
     EXPECT_NEAR(solver->time(), serial.time(), round_off * serial.time());  // the agreed steps
@@ -113,7 +121,8 @@ std::string_view dam_break() { return find_builtin_scene("dam_break")->yaml; }
 // (At one process the distribution sorts at other moments than the solver: round-off too. A run
 // of one process is the serial run itself: RunOfASceneGivesTheSerialNumbers.)
 void expect_round_off(const Difference& d) {
-  EXPECT_TRUE(d.same_particles);
+  EXPECT_TRUE(d.same_particles) << d.serial << " particles serially, " << d.distributed << " over the processes, " << d.ids_apart
+                                << " ids in one of them only";
   EXPECT_LT(d.position, round_off);
   EXPECT_LT(d.velocity, round_off);
   EXPECT_LT(d.density, round_off);
@@ -168,6 +177,40 @@ TEST(Distributed, ChannelsOpeningsAreTheSerialRunToRoundOff) {
   EXPECT_GT(left, 10u) << "few particles left: the test shows little outflow";
 }
 
+// Splitting and merging over processes: each particle split or merged as its owner chose, the
+// halo's copies alike, the daughters' ids the serial run's (numbered in the order of their parents'
+// ids), the band's graded h across the cuts. The dam break refined in its lower part (leapfrog, h by
+// its rate, as scripts/same_outputs.sh runs it); the periodic vortex carries particles through a
+// small zone, where they split, and out of it, where they merge again, across the cuts.
+TEST(Distributed, RefinementIsTheSerialRunToRoundOff) {
+  std::size_t split = 0, merged = 0;
+  const auto count = [&](const Solver& serial) {
+    split += serial.split_count();
+    merged += serial.merge_count();
+  };
+  expect_round_off(serial_against_distributed(
+      {dam_break(),
+       {"parameters.resolution=20", "integrator=leapfrog", "smoothing_length=rate", "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]",
+        "refinement.merge=on", "refinement.velocity_gradient=15"},
+       300},
+      nullptr, count));
+  // The vortex with a zone (h jumps at its edge) amplifies round-off: at one process, where only
+  // the sort's moments differ, the runs part by 1.2e-11 of the largest speed after 320 steps.
+  const Difference vortex = serial_against_distributed(
+      {find_builtin_scene("taylor_green")->yaml,
+       {"parameters.resolution=30", "refinement.zones=[{rectangle: [0.2, 0.45, 0.3, 0.55]}]", "refinement.merge=on"}, 320},
+      nullptr, count);
+  EXPECT_TRUE(vortex.same_particles);
+  EXPECT_LT(std::max({vortex.position, vortex.velocity, vortex.density}), 10 * round_off);
+  // The paper's remedy for the tank: refined near the plate and the drain, through its outlet.
+  expect_round_off(serial_against_distributed(
+      {find_builtin_scene("tank_drain")->yaml,
+       {"parameters.resolution=60", "refinement={near: [{wall: plate, distance: 0.01}, {outlet: drain, distance: 0.01}], merge: on}"}, 670},
+      nullptr, count));
+  EXPECT_GT(split, 200u) << "few particles split: the test shows little refinement";
+  EXPECT_GT(merged, 5u) << "few groups merged: the test shows little merging";
+}
+
 // Particles of two smoothing lengths, the larger reaching further into the neighbour's region:
 // the halo is as deep as the largest support.
 TEST(Distributed, MixedSmoothingLengthsAreTheSerialRunToRoundOff) {
@@ -220,7 +263,8 @@ std::string file_bytes(const std::filesystem::path& path) {
 
 // A run paused with a checkpoint and resumed at as many processes writes what the run in one go
 // writes, byte for byte: each process resumes with its own particles in its own order, the
-// regions and the halo as they were; the channel's openings with what crossed them.
+// regions and the halo as they were; the channel's openings with what crossed them, a refined
+// run with the parents its daughters merge back into.
 TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -233,7 +277,11 @@ TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
     double stop_at;
   };
   for (const Paused& p : {Paused{"dam_break", {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005"}, 0.012},
-                          Paused{"channel", {"parameters.resolution=10", "c0=10*U", "end_time=0.6", "output_interval=0.1"}, 0.25}}) {
+                          Paused{"channel", {"parameters.resolution=10", "c0=10*U", "end_time=0.6", "output_interval=0.1"}, 0.25},
+                          Paused{"dam_break",
+                                 {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005", "integrator=leapfrog",
+                                  "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]", "refinement.merge=on"},
+                                 0.012}}) {
     std::vector<std::string> sets = p.sets;
     sets.push_back("pictures=[]");
     const Scene scene = parse_scene(std::string(find_builtin_scene(p.name)->yaml), p.name, sets);

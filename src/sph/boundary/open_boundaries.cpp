@@ -3,11 +3,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 #include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
+#include "sph/particles/particle_transfer.hpp"
 
 namespace sph {
 
@@ -237,12 +237,7 @@ bool OpenBoundaries::exchange(ParticleStore& s, OwnParticles& own) {
     }
     remove_flag_.resize(s.size(), 0);
     if (first > n && !copies_.empty()) {  // a halo follows the own particles: the refills go before it
-      order_.resize(s.size());
-      const auto own_end = order_.begin() + static_cast<std::ptrdiff_t>(n), refills_end = own_end + static_cast<std::ptrdiff_t>(copies_.size());
-      std::iota(order_.begin(), own_end, 0u);
-      std::iota(own_end, refills_end, static_cast<std::uint32_t>(first));
-      std::iota(refills_end, order_.end(), static_cast<std::uint32_t>(n));
-      s.reorder(order_);
+      move_particles(s, first, copies_.size(), n);
       std::rotate(remove_flag_.begin() + static_cast<std::ptrdiff_t>(n), remove_flag_.begin() + static_cast<std::ptrdiff_t>(first),
                   remove_flag_.end());
     }

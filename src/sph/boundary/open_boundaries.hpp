@@ -109,7 +109,6 @@ class OpenBoundaries {
   std::vector<std::uint8_t> remove_flag_;
   std::vector<std::uint32_t> copies_;      // the inlet particles that became fluid this step
   std::vector<std::size_t> copy_openings_;  // and their openings
-  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace sph

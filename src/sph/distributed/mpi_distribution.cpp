@@ -50,7 +50,6 @@ void MpiDistribution::refuse_unsupported(const SolverOptions& o) const {
   const auto refuse = [&](bool asked, const char* feature) {
     if (asked) what += (what.empty() ? "" : ", ") + std::string(feature);
   };
-  refuse(o.refinement.has_value(), "refinement (a split particle's new ids must be unique over the processes)");
   refuse(o.time_bins.has_value(), "time_bins");
   if (!what.empty())
     throw std::invalid_argument("this scene asks for what does not run over processes yet: " + what + "; run it with one process");
@@ -245,8 +244,9 @@ void MpiDistribution::drop_halo(ParticleStore& local) {
   local.remove_if_flagged(flags_);
 }
 
-void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports) {
+void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports, std::size_t own) {
   halo_depth_ = supports;
+  owned_ = own;
   drop_halo(local);
   make_halo(local);
 }

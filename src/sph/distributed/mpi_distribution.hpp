@@ -38,7 +38,7 @@ class MpiDistribution final : public Distribution {
   int size() const override { return size_; }
   void refuse_unsupported(const SolverOptions& options) const override;
   void distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options, std::size_t halo_depth) override;
-  void set_halo_depth(ParticleStore& local, std::size_t supports) override;
+  void set_halo_depth(ParticleStore& local, std::size_t supports, std::size_t own) override;
   StepReport step(Solver& solver, ParticleStore& local, double max_dt) override;
   void gather(const ParticleStore& local, ParticleStore& global) override;
   void persist(io::Archive& archive) override;

@@ -1,5 +1,6 @@
 #include "sph/particles/particle_transfer.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -78,6 +79,15 @@ std::size_t overwrite_packed(ParticleStore& store, std::span<const std::byte> by
 void enable_fields_of(const ParticleStore& from, ParticleStore& to) {
   for (std::size_t f = 0; f < static_cast<std::size_t>(OptionalField::count); ++f)
     if (from.enabled(static_cast<OptionalField>(f))) to.enable(static_cast<OptionalField>(f));
+}
+
+void move_particles(ParticleStore& store, std::size_t first, std::size_t count, std::size_t to) {
+  if (to > first || first + count > store.size()) throw std::invalid_argument("move_particles: a block that does not move back within the store");
+  store.for_each_field([&](std::string_view, auto& values) {
+    const auto begin = values.begin();
+    std::rotate(begin + static_cast<std::ptrdiff_t>(to), begin + static_cast<std::ptrdiff_t>(first),
+                begin + static_cast<std::ptrdiff_t>(first + count));
+  });
 }
 
 }  // namespace sph

@@ -24,6 +24,10 @@ std::size_t append_packed(ParticleStore& store, std::span<const std::byte> bytes
 // how many. Throws std::invalid_argument when they are not whole packs or do not fit.
 std::size_t overwrite_packed(ParticleStore& store, std::span<const std::byte> bytes, std::size_t first);
 
+// Moves store[first, first + count) to `to` (to <= first), every field, shifting the particles
+// between after them: a process's new particles, appended, join its own before its halo.
+void move_particles(ParticleStore& store, std::size_t first, std::size_t count, std::size_t to);
+
 // Enables in `to` every optional field `from` has.
 void enable_fields_of(const ParticleStore& from, ParticleStore& to);
 

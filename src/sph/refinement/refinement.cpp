@@ -7,9 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "sph/io/archive.hpp"
 #include "sph/particles/parallel.hpp"
+#include "sph/particles/particle_transfer.hpp"
 
 namespace sph {
 
@@ -238,7 +240,24 @@ void Refinement::persist(io::Archive& archive) {
 }
 
 std::size_t Refinement::split(ParticleStore& s, const NeighbourList& list) {
-  const std::size_t n = s.size();
+  OwnParticles every;
+  return split(s, list, every);
+}
+
+std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list) {
+  OwnParticles every;
+  return merge(s, list, every);
+}
+
+double Refinement::reach(double h) const {
+  const double distance = std::max(options_.near_surface, options_.near_walls) * (1.0 + options_.hysteresis);
+  const double siblings = 2.0 * options_.unsplit_h / options_.h_over_dp;
+  return distance + 2.0 * support_ * h + siblings;
+}
+
+std::size_t Refinement::split(ParticleStore& s, const NeighbourList& list, OwnParticles& own) {
+  const std::size_t n = s.size(), mine = own.of(n);
+  own_daughters_ = daughters_ = 0;
   refine_.assign(n, 0);
   keep_.assign(n, 0);
   split_.assign(n, 0);
@@ -249,23 +268,34 @@ std::size_t Refinement::split(ParticleStore& s, const NeighbourList& list) {
     keep_[i] = wants_refinement(s, list, i, relaxed);
     if (!keep_[i] || !wants_refinement(s, list, i, 1.0)) return;
     refine_[i] = 1;
-    split_[i] = s.level[i] < options_.max_level && daughters_fit(s, list, i);
+    split_[i] = i < mine && s.level[i] < options_.max_level && daughters_fit(s, list, i);
   });
-  const std::size_t count = rank_flagged(split_);
-  if (count == 0) return 0;
+  // The owners' choice over every process, by id; a halo's copy splits as its owner chose.
+  std::vector<std::uint64_t> chosen;
+  for (std::size_t i = 0; i < mine; ++i)
+    if (split_[i]) chosen.push_back(s.id[i]);
+  const std::size_t own_count = chosen.size();
+  std::vector<std::uint64_t> every = own.every(chosen);
+  if (every.empty()) return 0;
+  std::sort(every.begin(), every.end());
+  for (std::size_t i = mine; i < n; ++i) split_[i] = std::binary_search(every.begin(), every.end(), s.id[i]);
+  const std::size_t count = rank_flagged(split_);  // the own parents first: they come first
 
   // Daughters 1-3 are whole copies of the parent, appended in the parents' order.
   copies_.resize(3 * count);
   for (std::size_t r = 0; r < count; ++r) std::fill_n(copies_.begin() + 3 * r, 3, parents_[r]);
   const std::size_t first_copy = s.append_copies(copies_);
-  const std::uint64_t first_id = s.take_ids(4 * count, 4);  // siblings share id / 4
+  own_daughters_ = 3 * own_count;
+  daughters_ = 3 * count;
+  const std::uint64_t first_id = s.take_ids(4 * every.size(), 4);  // siblings share id / 4
   if (options_.merge)
-    for (std::size_t r = 0; r < count; ++r) parent_of_[first_id / 4 + r] = s.id[parents_[r]];
+    for (std::size_t g = 0; g < every.size(); ++g) parent_of_[first_id / 4 + g] = every[g];
   const bool has_h0 = s.enabled(OptionalField::reference_smoothing_length);
   const bool has_h_half = s.enabled(OptionalField::staggered_smoothing_length);
   const double alpha = options_.alpha;
   parallel_for_particles(count, [&](std::size_t r) {
     const std::size_t parent = parents_[r];
+    const auto g = static_cast<std::uint64_t>(std::lower_bound(every.begin(), every.end(), s.id[parent]) - every.begin());
     const double x = s.x[parent], y = s.y[parent];
     const double a = 0.5 * options_.eta * particle_spacing(s.m[parent], rho0_);
     for (std::size_t k = 0; k < 4; ++k) {
@@ -277,15 +307,37 @@ std::size_t Refinement::split(ParticleStore& s, const NeighbourList& list) {
       if (has_h0) s.h0[d] *= alpha;
       if (has_h_half) s.h_half[d] *= alpha;
       s.level[d] = static_cast<std::uint8_t>(s.level[d] + 1);
-      s.id[d] = first_id + 4 * r + k;
+      s.id[d] = first_id + 4 * g + k;
     }
   });
-  return count;
+  return own_count;
 }
 
-std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list) {
+void Refinement::place_daughters(ParticleStore& s, OwnParticles& own) {
+  if (own_daughters_ == 0 || own.count == OwnParticles{}.count) return;  // none, or no halo to go before
+  move_particles(s, s.size() - daughters_, own_daughters_, own.count);
+  own.count += own_daughters_;
+  own_daughters_ = daughters_ = 0;
+}
+
+Refinement::Group Refinement::centre_of(const ParticleStore& s, const std::array<std::size_t, 4>& k4) const {
+  Group g{0.0, 0.0, 0.0, 0.0};
+  for (const std::size_t k : k4) {
+    double dx, dy;  // relative to the first, across periodic axes
+    separation(s, k, k4[0], dx, dy);
+    g.mass += s.m[k];
+    g.volume += s.m[k] / s.rho[k];
+    g.cx += s.m[k] * dx;
+    g.cy += s.m[k] * dy;
+  }
+  g.cx /= g.mass;
+  g.cy /= g.mass;
+  return g;
+}
+
+std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list, OwnParticles& own) {
   if (!options_.merge) return 0;
-  const std::size_t listed = list.size(), n = s.size();
+  const std::size_t listed = list.size(), n = s.size(), mine = own.of(n);
   // Candidates: fluid particles of the list, finer than level 0, not split this step, that no
   // criterion wants finer and that are away from every zone (a margin of two parent spacings, so
   // that a merged particle does not split again at once).
@@ -293,43 +345,56 @@ std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list) {
   for (std::size_t i = 0; i < std::min(listed, refine_.size()); ++i) {
     if (keep_[i] || split_[i] || s.kind[i] != ParticleKind::fluid || s.level[i] == 0) continue;
     if (near_zone(s.x[i], s.y[i], 4.0 * particle_spacing(s.m[i], rho0_))) continue;
-    siblings_.emplace_back(s.id[i] / 4, static_cast<std::uint32_t>(i));
+    siblings_.emplace_back(s.id[i], static_cast<std::uint32_t>(i));
   }
   std::sort(siblings_.begin(), siblings_.end());
-  removed_.assign(n, 0);
-  std::size_t groups = 0;
-  for (std::size_t first = 0; first + 3 < siblings_.size();) {
-    const std::uint64_t group = siblings_[first].first;
-    std::size_t last = first;
-    while (last < siblings_.size() && siblings_[last].first == group) ++last;
-    const auto parent = parent_of_.find(group);
-    if (last - first != 4 || parent == parent_of_.end()) {
-      first = last;
+  // A group is the four daughters of one split, all candidates, still within their parent's
+  // spacing of their centre; it is chosen where its first daughter is owned.
+  std::vector<std::uint64_t> chosen;
+  for (std::size_t first = 0; first + 3 < siblings_.size(); ++first) {
+    const std::uint64_t group = siblings_[first].first / 4;
+    if (siblings_[first].first != 4 * group || siblings_[first].second >= mine || siblings_[first + 3].first != 4 * group + 3 ||
+        !parent_of_.contains(group))
       continue;
-    }
     std::array<std::size_t, 4> k4;
     for (std::size_t k = 0; k < 4; ++k) k4[k] = siblings_[first + k].second;
-    first = last;
-    const std::size_t i = k4[0];  // the smallest index keeps the merged particle
-    double mass = 0.0, volume = 0.0, cx = 0.0, cy = 0.0;
-    for (const std::size_t k : k4) {
-      mass += s.m[k];
-      volume += s.m[k] / s.rho[k];
-      double dx, dy;  // relative to i, across periodic axes
-      separation(s, k, i, dx, dy);
-      cx += s.m[k] * dx;
-      cy += s.m[k] * dy;
-    }
-    cx /= mass;
-    cy /= mass;
-    // Still together: every sibling within the parent's spacing of their centre.
+    const std::size_t i = k4[0];
+    const auto [mass, volume, cx, cy] = centre_of(s, k4);
     const double reach = 2.0 * particle_spacing(s.m[i], rho0_);
     const bool together = std::all_of(k4.begin(), k4.end(), [&](std::size_t k) {
       double dx, dy;
       separation(s, k, i, dx, dy);
       return (dx - cx) * (dx - cx) + (dy - cy) * (dy - cy) < reach * reach;
     });
-    if (!together) continue;
+    if (together) chosen.push_back(group);
+  }
+  const std::size_t own_groups = chosen.size();
+  const std::vector<std::uint64_t> every = own.every(chosen);
+  if (every.empty()) return 0;
+  // Every daughter here, by id, to find each chosen group's members (a halo's copies among them).
+  siblings_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.kind[i] == ParticleKind::fluid && s.level[i] > 0) siblings_.emplace_back(s.id[i], static_cast<std::uint32_t>(i));
+  std::sort(siblings_.begin(), siblings_.end());
+  removed_.assign(n, 0);
+  for (const std::uint64_t group : every) {
+    const auto parent = parent_of_.find(group);
+    if (parent == parent_of_.end()) throw std::logic_error("Refinement::merge: a group chosen with no parent");
+    const std::uint64_t parent_id = parent->second;
+    parent_of_.erase(parent);
+    auto at = std::lower_bound(siblings_.begin(), siblings_.end(), std::pair<std::uint64_t, std::uint32_t>{4 * group, 0});
+    std::array<std::size_t, 4> k4;
+    std::size_t found = 0;
+    for (; at != siblings_.end() && at->first / 4 == group; ++at) k4[found++] = at->second;
+    if (found < 4) {  // the halo's edge holds part of the group: its copies go (its owners merge it)
+      for (std::size_t k = 0; k < found; ++k) {
+        if (k4[k] < mine) throw std::logic_error("Refinement::merge: an own particle of a group whose siblings are out of reach");
+        removed_[k4[k]] = 1;
+      }
+      continue;
+    }
+    const std::size_t i = k4[0];  // the first daughter keeps the merged particle
+    const auto [mass, volume, cx, cy] = centre_of(s, k4);
     s.for_each_field([&](std::string_view name, auto& values) {
       using T = typename std::remove_reference_t<decltype(values)>::value_type;
       if constexpr (std::is_same_v<T, double>) {
@@ -351,13 +416,14 @@ std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list) {
       std::vector<double>& graded = options_.grades_reference ? s.h0 : s.h;
       graded[i] = options_.unsplit_h * std::pow(options_.alpha, s.level[i]);
     }
-    s.id[i] = parent->second;
-    parent_of_.erase(parent);
+    s.id[i] = parent_id;
     for (std::size_t k = 1; k < 4; ++k) removed_[k4[k]] = 1;
-    ++groups;
   }
-  if (groups > 0) s.remove_if_flagged(removed_);
-  return groups;
+  std::size_t own_removed = 0;
+  for (std::size_t i = 0; i < mine; ++i) own_removed += removed_[i];
+  s.remove_if_flagged(removed_);
+  if (own.count != OwnParticles{}.count) own.count -= own_removed;
+  return own_groups;
 }
 
 }  // namespace sph

@@ -40,8 +40,11 @@
 //
 // Both are deterministic: a split counts per thread, takes a prefix sum, grows the store once and
 // fills in parallel (daughter 0 takes the parent's place, 1-3 are appended in the parents' order);
-// merging picks its groups in index order.
+// the daughters' ids are 4g .. 4g + 3, g numbering the split particles in the order of their ids
+// (so that processes agree on them); merging picks its groups in the order of their ids, and the
+// first daughter (id 4g) keeps the merged particle.
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -54,6 +57,7 @@
 #include "sph/neighbours/neighbour_search.hpp"
 #include "sph/particles/cell_grid.hpp"
 #include "sph/particles/particle_store.hpp"
+#include "sph/physics/pass.hpp"
 
 namespace sph {
 
@@ -98,12 +102,23 @@ class Refinement {
              std::function<bool(double, double)> inside_domain);
 
   // Splits every selected particle; the neighbours are those of the current positions. Returns
-  // the number of particles split.
+  // the number of particles split. Over processes (`own`) each process chooses its own particles
+  // and splits its halo's copies as their owners chose; the daughters are appended (own ones
+  // first), and place_daughters() puts the own ones before the halo once merge() is done.
+  std::size_t split(ParticleStore& store, const NeighbourList& neighbours, OwnParticles& own);
   std::size_t split(ParticleStore& store, const NeighbourList& neighbours);
   // Merges groups of four (when the option is on); returns the number of groups merged. The
   // neighbours must be those of the particles as they were before this step's split (new daughters
-  // are never merged in the step they are made).
+  // are never merged in the step they are made). Over processes a group is chosen by the owner of
+  // its first daughter (id 4g, which keeps the merged particle) and merged wherever its members are.
+  std::size_t merge(ParticleStore& store, const NeighbourList& neighbours, OwnParticles& own);
   std::size_t merge(ParticleStore& store, const NeighbourList& neighbours);
+  // The own daughters of the last split before the halo (nothing without one); own.count follows.
+  void place_daughters(ParticleStore& store, OwnParticles& own);
+  // How far from a particle its choice reads the others: the distance criteria (relaxed for
+  // merging), the surface's kernel sums around the points they measure from, and the siblings of a
+  // group, at smoothing length h.
+  double reach(double h) const;
 
   const RefinementOptions& options() const { return options_; }
   // The graded smoothing length: `sweeps` Jacobi sweeps over the neighbours (one a step; more
@@ -155,7 +170,13 @@ class Refinement {
   // The parent's id of each set of siblings, by their id / 4 (the ids of one split's daughters are
   // 4g .. 4g + 3), so that merging restores the parent and its own siblings can merge in turn.
   std::unordered_map<std::uint64_t, std::uint64_t> parent_of_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> siblings_;  // (id / 4, index) of the candidates
+  // A group of siblings' mass, volume and centre of mass (relative to its first member).
+  struct Group {
+    double mass, volume, cx, cy;
+  };
+  Group centre_of(const ParticleStore& store, const std::array<std::size_t, 4>& siblings) const;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> siblings_;  // (id, index) of the candidates, then of every daughter
+  std::size_t own_daughters_ = 0, daughters_ = 0;                  // appended by the last split: own, and all
 };
 
 }  // namespace sph

@@ -377,6 +377,9 @@ class Run {
       distribution_->summarise(s);
       for (const char* count : {"removed_at_outlets", "removed_escaped"}) s[count] = static_cast<Json::UInt64>(total(s[count].asDouble()));
       for (const char* mass : {"drained_mass", "escaped_mass"}) s[mass] = total(s[mass].asDouble());
+      if (s.isMember("refinement"))
+        for (const char* count : {"split_particles", "merged_groups"})
+          s["refinement"][count] = static_cast<Json::UInt64>(total(s["refinement"][count].asDouble()));
       for (const std::string& name : s["openings"].getMemberNames()) {
         Json::Value& o = s["openings"][name];
         for (const char* mass : {"mass_in", "mass_out"}) o[mass] = total(o[mass].asDouble());

@@ -86,7 +86,7 @@ std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, con
     distribution.distribute(global, local, options, first_depth);
     auto solver = std::make_unique<Solver>(local, options_of_a_process(options, distribution));
     if (solver->halo_depth() < first_depth) {
-      distribution.set_halo_depth(local, solver->halo_depth());
+      distribution.set_halo_depth(local, solver->halo_depth(), solver->own_particles());
       return solver;
     }
     first_depth = solver->halo_depth() + 1;

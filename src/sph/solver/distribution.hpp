@@ -44,9 +44,10 @@ class Distribution {
                           std::size_t halo_depth) = 0;
   // This process's own particles: the first of `local` (the rest are the halo).
   virtual std::size_t own_particles() const = 0;
-  // The halo's depth from now on, in supports (the solver's, once it is built); the halo is made
-  // again from the owners' values (the solver's initial evaluation of them).
-  virtual void set_halo_depth(ParticleStore& local, std::size_t supports) = 0;
+  // The halo's depth from now on, in supports (the solver's, once it is built), and the own
+  // particles' count (the solver's: its first refinement split some); the halo is made again from
+  // the owners' values (the solver's initial evaluation of them).
+  virtual void set_halo_depth(ParticleStore& local, std::size_t supports, std::size_t own) = 0;
   // One step of every process's solver with the time step they agree on; then particles that left
   // a process's region move to their new one, the partition is rebalanced when the load is uneven,
   // and the halos are made anew. A SimulationError on any process is thrown on every one.

@@ -330,9 +330,10 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
     // The initial state refined as the criteria ask, one level a pass.
     for (int level = 0; level < options_.refinement->max_level; ++level) {
       build_neighbours();
-      const std::size_t split = refinement_->split(store_, neighbours_);
-      if (split == 0) break;
+      const std::size_t split = refinement_->split(store_, neighbours_, options_.own);
+      refinement_->place_daughters(store_, options_.own);
       split_count_ += split;
+      if (options_.own.total(static_cast<double>(split)) == 0.0) break;  // on every process at once
       wrap_periodic();
     }
     // The band laid whole before the first step: a sweep reaches a kernel radius further, and the
@@ -421,7 +422,9 @@ std::size_t Solver::halo_depth() const {
   const double h_max = store_.empty() ? 0.0 : *std::max_element(store_.h.begin(), store_.h.end());
   const double reach = openings_.reach(h_max);
   const auto openings = static_cast<std::size_t>(reach > 0.0 ? std::ceil(reach / (support_ * h_max)) : 0.0);
-  return traversals + openings + 1;
+  // A split or a merge is chosen from what its criteria read about the particle (Refinement::reach).
+  const auto refinement = static_cast<std::size_t>(refinement_ ? std::ceil(refinement_->reach(h_max) / (support_ * h_max)) : 0.0);
+  return traversals + openings + refinement + 1;
 }
 
 void search_neighbours(const ParticleStore& store, const SolverOptions& options, NeighbourList& list) {
@@ -523,15 +526,19 @@ void Solver::shift_each(std::span<const double> steps) {
 void Solver::change_particles() {
   bool changed = false;
   if (refinement_) {
-    const std::size_t split = refinement_->split(store_, neighbours_);
-    const std::size_t merged = refinement_->merge(store_, neighbours_);
+    const std::size_t before = store_.size();
+    const std::size_t split = refinement_->split(store_, neighbours_, options_.own);
+    const std::size_t merged = refinement_->merge(store_, neighbours_, options_.own);
+    refinement_->place_daughters(store_, options_.own);
     split_count_ += split;
     merge_count_ += merged;
-    changed = split + merged > 0;
+    changed = store_.size() != before || split + merged > 0;  // over processes, a halo's copies split and merge too
     if (changed) wrap_periodic();  // a merged particle sits at its group's centre of mass
   }
   changed = drain_and_remove() || changed;
   changed = openings_.exchange(store_, options_.own) || changed;
+  // The band's sweep below reads the lists: searched again where any process changed its set.
+  if (refinement_) changed = options_.own.total(changed ? 1.0 : 0.0) > 0.0;
   changed_particles_ = changed;
   if (changed) build_neighbours();  // one rebuild, so that neighbours() matches the store
   // The next step's search sees the band's h; this step's pairs were those of the h before.
