@@ -359,12 +359,12 @@ std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list, OwnPa
     std::array<std::size_t, 4> k4;
     for (std::size_t k = 0; k < 4; ++k) k4[k] = siblings_[first + k].second;
     const std::size_t i = k4[0];
-    const auto [mass, volume, cx, cy] = centre_of(s, k4);
+    const Group g = centre_of(s, k4);
     const double reach = 2.0 * particle_spacing(s.m[i], rho0_);
     const bool together = std::all_of(k4.begin(), k4.end(), [&](std::size_t k) {
       double dx, dy;
       separation(s, k, i, dx, dy);
-      return (dx - cx) * (dx - cx) + (dy - cy) * (dy - cy) < reach * reach;
+      return (dx - g.cx) * (dx - g.cx) + (dy - g.cy) * (dy - g.cy) < reach * reach;
     });
     if (together) chosen.push_back(group);
   }
@@ -394,20 +394,20 @@ std::size_t Refinement::merge(ParticleStore& s, const NeighbourList& list, OwnPa
       continue;
     }
     const std::size_t i = k4[0];  // the first daughter keeps the merged particle
-    const auto [mass, volume, cx, cy] = centre_of(s, k4);
+    const Group g = centre_of(s, k4);
     s.for_each_field([&](std::string_view name, auto& values) {
       using T = typename std::remove_reference_t<decltype(values)>::value_type;
       if constexpr (std::is_same_v<T, double>) {
         if (name == "x" || name == "y" || name == "m") return;
         double mean = 0.0;
         for (const std::size_t k : k4) mean += s.m[k] * values[k];
-        values[i] = mean / mass;
+        values[i] = mean / g.mass;
       }
     });
-    s.x[i] += cx;
-    s.y[i] += cy;
-    s.m[i] = mass;
-    s.rho[i] = mass / volume;
+    s.x[i] += g.cx;
+    s.y[i] += g.cy;
+    s.m[i] = g.mass;
+    s.rho[i] = g.mass / g.volume;
     s.h[i] /= options_.alpha;
     if (s.enabled(OptionalField::reference_smoothing_length)) s.h0[i] /= options_.alpha;
     if (s.enabled(OptionalField::staggered_smoothing_length)) s.h_half[i] /= options_.alpha;
