@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The run over processes as a user starts it: mpirun -np 2 sph run dam_break writes one output, the
 # serial run's numbers to round-off, and so do the tank drain through its outlet (refined too) and
-# the channel through its inlet and outlet (what crossed each counted as serially); a scene that does not run
-# over processes yet (time bins), and a command that does not, are refused by name; a paused run
-# resumes at as many processes, or alone.
+# the channel through its inlet and outlet (what crossed each counted as serially), and a refined run in
+# time bins; a command that does not run over processes is refused by name; a paused run resumes at
+# as many processes, or alone.
 # Usage: distributed_cli_test.sh PATH_TO_SPH MPIEXEC
 set -uo pipefail
 sph=$1 mpiexec=$2
@@ -72,8 +72,18 @@ for name in one:
     for key in ("mass_in", "mass_out"):
         assert abs(one[name][key] - two[name][key]) <= 1e-12 * max(1.0, one[name][key]), (name, key)
 PY
-"${two[@]}" "$sph" run dam_break --set time_bins=on --set integrator=leapfrog --set end_time=0.01 --quiet --out "$work/bins" 2>"$work/bins.err"
-[ $? -ne 0 ] && grep -q "does not run over processes yet: time_bins" "$work/bins.err" || fail "time bins were not refused: $(tail -2 "$work/bins.err")"
+# Time bins over a refined zone: the same coarse steps and sub-steps, each particle evaluated as often.
+bins=("${short[@]}" --set end_time=0.02 --set integrator=leapfrog --set time_bins=on --set refinement.transition=4
+  --set "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]")
+"$sph" run dam_break "${bins[@]}" --out "$work/bins1" 2>/dev/null || fail "the serial run in time bins"
+"${two[@]}" "$sph" run dam_break "${bins[@]}" --out "$work/bins2" 2>"$work/bins2.err" || fail "time bins over two processes: $(tail -3 "$work/bins2.err")"
+compare_rows "$work/bins1/diagnostics.csv" "$work/bins2/diagnostics.csv" || fail "the run in time bins differs from the serial run's"
+python3 - "$work/bins1/summary.json" "$work/bins2/summary.json" <<'PY' || fail "time bins over two processes did not step as the serial run"
+import json, sys
+one, two = (json.load(open(f)) for f in sys.argv[1:])
+assert one["time_bins"]["sub_steps"] > one["steps"], one["time_bins"]
+assert one["time_bins"] == two["time_bins"] and one["steps"] == two["steps"], (one["time_bins"], two["time_bins"])
+PY
 "${two[@]}" "$sph" check dam_break >/dev/null 2>"$work/check.err"
 [ $? -ne 0 ] && grep -q "only sph run and sph resume run over processes" "$work/check.err" || fail "sph check over processes was not refused"
 

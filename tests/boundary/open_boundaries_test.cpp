@@ -109,11 +109,13 @@ TEST(OpenBoundaries, AProcessRefillsItsOwnParticlesBeforeItsHaloWithIdsAgreedOve
   for (std::size_t i = own_count; i < n; ++i)
     if (s.kind[i] == ParticleKind::buffer && s.x[i] > -dp) others_sources.push_back(s.id[i]);
   ASSERT_EQ(others_sources.size(), 10u);
-  OwnParticles own{own_count, nullptr, [&](std::span<const std::uint64_t> mine) {
-                     std::vector<std::uint64_t> all = others_sources;
-                     all.insert(all.end(), mine.begin(), mine.end());
-                     return all;
-                   }};
+  OwnParticles own;
+  own.count = own_count;
+  own.concatenate = [&](std::span<const std::uint64_t> mine) {
+    std::vector<std::uint64_t> all = others_sources;
+    all.insert(all.end(), mine.begin(), mine.end());
+    return all;
+  };
   OpenBoundaries openings({inlet([](double, double, double) { return std::array<double, 2>{0.5, 0.0}; })}, WendlandC2{},
                           TaitEquationOfState{rho0, 10.0, 7.0, 0.0});
   openings.move(s, 0.0, 0.0);

@@ -81,11 +81,12 @@ struct Case {
   int steps;
   std::function<void(ParticleStore&)> adjust = {};  // of the built particles, before either run
   std::size_t halo_depth = 0;                         // in supports; 0: the solver's
+  double margin_used = 1.0;                           // MpiDistribution's
 };
 
 // The serial run and the distributed one, gathered, and their difference.
 // `serial_ended` sees the serial solver at the end.
-Difference serial_against_distributed(const Case& c, std::size_t* migrated = nullptr,
+Difference serial_against_distributed(const Case& c, const std::function<void(MpiDistribution&)>& distributed_ended = {},
                                       const std::function<void(const Solver&)>& serial_ended = {}) {
   const Scene scene = parse_scene(std::string(c.yaml), "scene", c.sets);
   BuiltScene built = build_scene(scene);
@@ -95,7 +96,7 @@ Difference serial_against_distributed(const Case& c, std::size_t* migrated = nul
   for (int k = 0; k < c.steps; ++k) serial.step();
   if (serial_ended) serial_ended(serial);
 
-  MpiDistribution distribution(MPI_COMM_WORLD);
+  MpiDistribution distribution(MPI_COMM_WORLD, c.margin_used);
   ParticleStore local;
   const auto solver = start_distributed_solver(distribution, initial, local, built.solver);
   if (c.halo_depth > 0) distribution.set_halo_depth(local, c.halo_depth, solver->own_particles());
@@ -105,7 +106,7 @@ Difference serial_against_distributed(const Case& c, std::size_t* migrated = nul
   }
   ParticleStore gathered;
   distribution.gather(local, gathered);
-  if (migrated) *migrated = static_cast<std::size_t>(distribution.sum(static_cast<double>(distribution.migrated_in())));
+  if (distributed_ended) distributed_ended(distribution);
   const Difference d = difference(built.particles, gathered, scene.dp);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -141,7 +142,8 @@ TEST(Distributed, EveryMethodIsTheSerialRunToRoundOff) {
 // The vortex carries particles across every cut and, periodic, across the box's edges.
 TEST(Distributed, PeriodicVortexIsTheSerialRunToRoundOffAsParticlesMigrate) {
   std::size_t migrated = 0;
-  expect_round_off(serial_against_distributed({find_builtin_scene("taylor_green")->yaml, {"parameters.resolution=30"}, 150}, &migrated));
+  expect_round_off(serial_against_distributed({find_builtin_scene("taylor_green")->yaml, {"parameters.resolution=30"}, 150},
+                                              [&](MpiDistribution& d) { migrated = static_cast<std::size_t>(d.sum(static_cast<double>(d.migrated_in()))); }));
   if (processes() > 1) {
     EXPECT_GT(migrated, 50u) << "few particles crossed a cut: the test shows little migration";
   }
@@ -193,7 +195,7 @@ TEST(Distributed, RefinementIsTheSerialRunToRoundOff) {
        {"parameters.resolution=20", "integrator=leapfrog", "smoothing_length=rate", "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]",
         "refinement.merge=on", "refinement.velocity_gradient=15"},
        300},
-      nullptr, count));
+      {}, count));
   // The vortex with a zone (h jumps at its edge) amplifies round-off: at one process, where only
   // the sort's moments differ, the runs part by 1.2e-11 of the largest speed after 320 steps.
   const Difference vortex = serial_against_distributed(
@@ -206,9 +208,49 @@ TEST(Distributed, RefinementIsTheSerialRunToRoundOff) {
   expect_round_off(serial_against_distributed(
       {find_builtin_scene("tank_drain")->yaml,
        {"parameters.resolution=60", "refinement={near: [{wall: plate, distance: 0.01}, {outlet: drain, distance: 0.01}], merge: on}"}, 670},
-      nullptr, count));
+      {}, count));
   EXPECT_GT(split, 200u) << "few particles split: the test shows little refinement";
   EXPECT_GT(merged, 5u) << "few groups merged: the test shows little merging";
+}
+
+// Time bins over a refined zone (h halves, and so do the steps): the coarse steps are agreed over
+// the processes, each sweep of the neighbour rule reads the halo's bins from their owners, and
+// between sub-steps the halo takes its owners' state; with shifting, whose lists a halo chosen
+// again mid-step must search anew.
+TEST(Distributed, TimeBinsAreTheSerialRunToRoundOff) {
+  for (const char* shifting : {"shifting=off", "shifting=on"}) {
+    std::size_t steps = 0, sub_steps = 0, evaluations = 0;
+    const auto count = [&](const Solver& serial) {
+      steps = serial.steps();
+      sub_steps = serial.sub_steps();
+      evaluations = serial.particle_evaluations();
+    };
+    expect_round_off(serial_against_distributed(
+        {dam_break(),
+         {"parameters.resolution=20", "integrator=leapfrog", "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+          "refinement.transition=4", shifting},
+         150},
+        {}, count));
+    EXPECT_GT(sub_steps, steps) << "one bin: the test shows no local time stepping";
+    EXPECT_GT(evaluations, 0u);
+  }
+}
+
+// The halo chosen again between sub-steps (a particle moved too far mid-step; here the halo is
+// made to expire after 0.05 % of its margin, at most sub-steps): the processes' stores are
+// numbered anew mid-step, the particles starting a step are listed again for the shift, and the
+// refinement's criteria read lists searched at the coarse step's end.
+TEST(Distributed, TimeBinsWithAHaloChosenAgainBetweenSubStepsAreTheSerialRunToRoundOff) {
+  Case c{dam_break(),
+         {"parameters.resolution=20", "integrator=leapfrog", "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+          "refinement.transition=4", "shifting=on"},
+         60};
+  c.margin_used = 0.0005;
+  std::size_t chosen = 0;
+  expect_round_off(serial_against_distributed(c, [&](MpiDistribution& d) { chosen = d.halos_chosen_between_sub_steps(); }));
+  if (processes() > 1) {
+    EXPECT_GT(chosen, 30u) << "the halo was seldom chosen between sub-steps: the test shows little of it";
+  }
 }
 
 // Particles of two smoothing lengths, the larger reaching further into the neighbour's region:
@@ -264,7 +306,7 @@ std::string file_bytes(const std::filesystem::path& path) {
 // A run paused with a checkpoint and resumed at as many processes writes what the run in one go
 // writes, byte for byte: each process resumes with its own particles in its own order, the
 // regions and the halo as they were; the channel's openings with what crossed them, a refined
-// run with the parents its daughters merge back into.
+// run with the parents its daughters merge back into, a run in time bins with each particle's last step.
 TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -281,6 +323,10 @@ TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
                           Paused{"dam_break",
                                  {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005", "integrator=leapfrog",
                                   "refinement.zones=[{rectangle: [0, 0, 0.146, 0.08]}]", "refinement.merge=on"},
+                                 0.012},
+                          Paused{"dam_break",
+                                 {"parameters.resolution=20", "end_time=0.03", "output_interval=0.005", "integrator=leapfrog",
+                                  "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]", "refinement.transition=4"},
                                  0.012}}) {
     std::vector<std::string> sets = p.sets;
     sets.push_back("pictures=[]");
@@ -313,22 +359,6 @@ TEST(Distributed, ACheckpointResumedAtAsManyProcessesIsTheSameRunByteForByte) {
       std::filesystem::remove_all(dir);
     }
     MPI_Barrier(MPI_COMM_WORLD);
-  }
-}
-
-TEST(Distributed, ScenesThatDoNotRunOverProcessesYetAreRefusedByName) {
-  if (processes() == 1) GTEST_SKIP() << "one process runs every scene";
-  const Scene scene = parse_scene(std::string(dam_break()), "dam_break", {"time_bins=on", "integrator=leapfrog"});
-  RunOptions options;
-  options.write_files = false;
-  options.progress = false;
-  MpiDistribution distribution(MPI_COMM_WORLD);
-  options.distribution = &distribution;
-  try {
-    run_scene(scene, options);
-    ADD_FAILURE() << "time bins ran over processes";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("time_bins"), std::string::npos) << e.what();
   }
 }
 

@@ -16,7 +16,7 @@ namespace sph {
 namespace {
 
 struct StillWater {
-  double peak_speed, pressure_error_at_end, largest_pressure_error;
+  double peak_speed, pressure_error_at_end, largest_pressure_error, late_pressure_error;  // the last: over the second half
 };
 
 StillWater at_rest(const std::vector<std::string>& refinement, Json::Value* summary = nullptr) {
@@ -28,7 +28,7 @@ StillWater at_rest(const std::vector<std::string>& refinement, Json::Value* summ
   if (summary) *summary = r.summary;
   const Json::Value& v = r.summary["validation"];
   return {v["max_speed_over_sqrt_gH"]["max_over_time"].asDouble(), v["pressure_error_l2"]["final"].asDouble(),
-          v["pressure_error_l2"]["max_over_time"].asDouble()};
+          v["pressure_error_l2"]["max_over_time"].asDouble(), v["pressure_error_l2"]["mean_over_second_half"].asDouble()};
 }
 
 TEST(StillWater, ARefinedZoneKeepsTheTankAtRest) {
@@ -47,8 +47,9 @@ TEST(StillWater, ARefinedZoneKeepsTheTankAtRest) {
 
 // Time bins on a floor zone whose band (4 spacings) reaches the fine h, so that the fine particles
 // take half the coarse ones' step: the tank stays as still as the same run without bins, within
-// 1.1 times its peak speed and pressure error (the target is no worse; measured 1.06, 1.04 and
-// 1.00 times at resolution 12: docs/reports/refinement.md#local-time-stepping).
+// 1.1 times its peak speed, its largest pressure error and its mean pressure error over the second
+// second (the target is no worse; measured 1.09, 1.00 and 1.00 times at resolution 12). The error's
+// last sample swings between 0.024 and 0.029 from one output to the next: not compared.
 TEST(StillWater, TimeBinsKeepARefinedTankAtRest) {
   const std::vector<std::string> zone = {"refinement.zones=[{rectangle: [0, 0, 0.2, 0.1]}]", "refinement.transition=4",
                                          "integrator=leapfrog"};
@@ -59,8 +60,8 @@ TEST(StillWater, TimeBinsKeepARefinedTankAtRest) {
   const StillWater with = at_rest(binned, &summary);
   EXPECT_GT(summary["time_bins"]["sub_steps"].asUInt64(), summary["steps"].asUInt64()) << "two bins or more were used";
   EXPECT_LE(with.peak_speed, 1.1 * without.peak_speed);
-  EXPECT_LE(with.pressure_error_at_end, 1.1 * without.pressure_error_at_end);
   EXPECT_LE(with.largest_pressure_error, 1.1 * without.largest_pressure_error);
+  EXPECT_LE(with.late_pressure_error, 1.1 * without.late_pressure_error);
 }
 
 }  // namespace

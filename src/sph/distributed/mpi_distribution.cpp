@@ -16,6 +16,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A SimulationError that agree_on_failure() has already said on every process.
+class AgreedFailure : public SimulationError {
+ public:
+  using SimulationError::SimulationError;
+};
+
 double max_h(const ParticleStore& s, std::size_t count) {
   double h = 0.0;
   for (std::size_t i = 0; i < count; ++i) h = std::max(h, s.h[i]);
@@ -39,20 +45,10 @@ std::vector<T> all_gathered(MPI_Comm comm, std::span<const T> mine, MPI_Datatype
 
 }  // namespace
 
-MpiDistribution::MpiDistribution(MPI_Comm comm) : comm_(comm) {
+MpiDistribution::MpiDistribution(MPI_Comm comm, double margin_used) : comm_(comm), margin_used_(margin_used) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
   partition_ = std::make_unique<ZoltanPartition>(comm_);
-}
-
-void MpiDistribution::refuse_unsupported(const SolverOptions& o) const {
-  std::string what;
-  const auto refuse = [&](bool asked, const char* feature) {
-    if (asked) what += (what.empty() ? "" : ", ") + std::string(feature);
-  };
-  refuse(o.time_bins.has_value(), "time_bins");
-  if (!what.empty())
-    throw std::invalid_argument("this scene asks for what does not run over processes yet: " + what + "; run it with one process");
 }
 
 void MpiDistribution::distribute(const ParticleStore& global, ParticleStore& local, const SolverOptions& options,
@@ -65,7 +61,7 @@ void MpiDistribution::distribute(const ParticleStore& global, ParticleStore& loc
              n * static_cast<std::size_t>(rank_ + 1) / static_cast<std::size_t>(size_), local);
   cut(local);
   migrate(local);
-  sort_owned(local, 0);
+  sort_owned(local);
   make_halo(local);
 }
 
@@ -81,9 +77,8 @@ void MpiDistribution::take_range(const ParticleStore& global, std::size_t begin,
   owned_ = local.size();
 }
 
-void MpiDistribution::sort_owned(ParticleStore& local, std::size_t steps) {
-  // When the serial solver sorts: before the steps it starts at multiples of sort_interval.
-  if (sort_interval_ <= 0 || steps % static_cast<std::size_t>(sort_interval_) != 0 || owned_ == 0) return;
+void MpiDistribution::sort_owned(ParticleStore& local) {
+  if (sort_interval_ <= 0 || owned_ == 0) return;
   const double h_min = *std::min_element(local.h.begin(), local.h.begin() + static_cast<std::ptrdiff_t>(owned_));
   sort_by_cell(local, support_ * h_min, sort_grid_);
 }
@@ -211,6 +206,7 @@ void MpiDistribution::make_halo(ParticleStore& local) {
   send_halo(local, false);
   halo_ = local.size() - owned_;
   ++exchanges_;
+  renumbered_ = true;
 }
 
 void MpiDistribution::send_halo(ParticleStore& local, bool in_place) {
@@ -222,12 +218,16 @@ void MpiDistribution::send_halo(ParticleStore& local, bool in_place) {
   else append_packed(local, received);
 }
 
-bool MpiDistribution::halo_expired(const ParticleStore& local, std::size_t steps, bool changed) {
-  if (sort_interval_ > 0 && steps % static_cast<std::size_t>(sort_interval_) == 0) return true;  // the same on every process
-  // The farthest any own particle moved, and how much further the halo's chains reach as h grows.
+bool MpiDistribution::halo_expired(const ParticleStore& local, bool changed) {
+  // The farthest any own particle moved (across a periodic axis, the way it went, not the wrap),
+  // and how much further the halo's chains reach as h grows.
+  const Domain& d = options_.domain;
+  const double lx = d.periodic_x ? d.x_max - d.x_min : 0.0, ly = d.periodic_y ? d.y_max - d.y_min : 0.0;
   double moved2 = 0.0;
   for (std::size_t i = 0; i < owned_; ++i) {
-    const double dx = local.x[i] - chosen_x_[i], dy = local.y[i] - chosen_y_[i];
+    double dx = local.x[i] - chosen_x_[i], dy = local.y[i] - chosen_y_[i];
+    if (lx > 0.0) dx -= lx * std::round(dx / lx);
+    if (ly > 0.0) dy -= ly * std::round(dy / ly);
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
   double reach[3] = {std::sqrt(moved2), max_h(local, owned_), changed ? 1.0 : 0.0};
@@ -235,7 +235,7 @@ bool MpiDistribution::halo_expired(const ParticleStore& local, std::size_t steps
   if (reach[2] > 0.0) return true;  // the copies of the changed set are not where the halo holds them
   const double growth = static_cast<double>(halo_depth_) * support_ * std::max(0.0, reach[1] - chosen_h_);
   // A pair of particles closes in by twice what each moved; the margin is one support.
-  return 2.0 * reach[0] + growth > support_ * chosen_h_ || !(reach[0] >= 0.0);
+  return 2.0 * reach[0] + growth > margin_used_ * support_ * chosen_h_ || !(reach[0] >= 0.0);
 }
 
 void MpiDistribution::drop_halo(ParticleStore& local) {
@@ -252,11 +252,34 @@ void MpiDistribution::set_halo_depth(ParticleStore& local, std::size_t supports,
 }
 
 void MpiDistribution::exchange(ParticleStore& local, std::size_t steps, bool changed) {
-  if (!halo_expired(local, steps, changed)) {
+  // The serial solver sorts before the steps it starts at multiples of sort_interval (the same on
+  // every process).
+  const bool sort_due = sort_interval_ > 0 && steps % static_cast<std::size_t>(sort_interval_) == 0;
+  if (!sort_due && !halo_expired(local, changed)) {
     send_halo(local, true);
     ++refreshes_;
     return;
   }
+  choose_halo_again(local, sort_due);
+}
+
+bool MpiDistribution::refresh_halo(ParticleStore& local, std::size_t& own) {
+  agree_on_failure("");  // where a process that failed in the sub-step says so
+  const Clock::time_point began = Clock::now();
+  const bool expired = halo_expired(local, false);
+  if (expired) {
+    choose_halo_again(local, false);
+    ++mid_step_halos_;
+  } else {
+    send_halo(local, true);
+    ++refreshes_;
+  }
+  exchange_seconds_ += std::chrono::duration<double>(Clock::now() - began).count();
+  own = owned_;
+  return expired;
+}
+
+void MpiDistribution::choose_halo_again(ParticleStore& local, bool sort) {
   drop_halo(local);
   double weight = 0.0;
   for (std::size_t i = 0; i < owned_; ++i) weight += particle_cost(local.kind[i]);
@@ -266,31 +289,41 @@ void MpiDistribution::exchange(ParticleStore& local, std::size_t steps, bool cha
   imbalance_ = load[1] > 0.0 ? load[0] * size_ / load[1] : 1.0;
   if (imbalance_ > rebalance_threshold) cut(local);
   migrate(local);
-  sort_owned(local, steps);
+  if (sort) sort_owned(local);
   make_halo(local);
 }
 
 StepReport MpiDistribution::step(Solver& solver, ParticleStore& local, double max_dt) {
-  // The step every process takes: the smallest any asks for (min is exact, so it is the serial
-  // run's), its limit the first such process's.
   const SolverOptions& o = solver.options();
   MPI_Bcast(&max_dt, 1, MPI_DOUBLE, 0, comm_);  // the first process's outputs set where a step must end
-  const TimeStepChoice mine = choose_time_step(local, o.time_step, o.eos);
-  std::vector<double> dts(static_cast<std::size_t>(size_));
-  std::vector<int> limits(static_cast<std::size_t>(size_));
-  const int my_limit = static_cast<int>(mine.limit);
-  MPI_Allgather(&mine.dt, 1, MPI_DOUBLE, dts.data(), 1, MPI_DOUBLE, comm_);
-  MPI_Allgather(&my_limit, 1, MPI_INT, limits.data(), 1, MPI_INT, comm_);
-  const std::size_t first = static_cast<std::size_t>(std::min_element(dts.begin(), dts.end()) - dts.begin());
-  StepReport report{dts[first], static_cast<TimeStepLimit>(limits[first])};
-  if (max_dt < report.dt) report = {max_dt, TimeStepLimit::output};
+  // The step every process takes: the smallest any asks for (min is exact, so it is the serial
+  // run's), its limit the first such process's. Time bins agree on theirs as they choose them.
+  StepReport report{max_dt, TimeStepLimit::output};
+  if (!o.time_bins) {
+    const TimeStepChoice mine = choose_time_step(local, o.time_step, o.eos);
+    std::vector<double> dts(static_cast<std::size_t>(size_));
+    std::vector<int> limits(static_cast<std::size_t>(size_));
+    const int my_limit = static_cast<int>(mine.limit);
+    MPI_Allgather(&mine.dt, 1, MPI_DOUBLE, dts.data(), 1, MPI_DOUBLE, comm_);
+    MPI_Allgather(&my_limit, 1, MPI_INT, limits.data(), 1, MPI_INT, comm_);
+    const std::size_t first = static_cast<std::size_t>(std::min_element(dts.begin(), dts.end()) - dts.begin());
+    if (dts[first] <= max_dt) report = {dts[first], static_cast<TimeStepLimit>(limits[first])};
+  }
   std::string failure;
   solver.set_own_particles(owned_);
   try {
-    solver.step_of(report);
+    if (o.time_bins) {
+      if (renumbered_) solver.store_renumbered();
+      report = solver.step(max_dt);
+    } else {
+      solver.step_of(report);
+    }
+  } catch (const AgreedFailure&) {
+    throw;  // said on every process already
   } catch (const SimulationError& e) {
     failure = e.what();
   }
+  renumbered_ = false;
   owned_ = solver.own_particles();  // less what its outlets took
   const Clock::time_point stepped = Clock::now();
   agree_on_failure(failure);  // the first collective after the step: where the faster processes wait
@@ -310,7 +343,7 @@ void MpiDistribution::agree_on_failure(const std::string& failure) {
   std::string message = failure;
   message.resize(static_cast<std::size_t>(length));
   MPI_Bcast(message.data(), length, MPI_CHAR, failed, comm_);
-  throw SimulationError(message + " (on process " + std::to_string(failed) + " of " + std::to_string(size_) + ")");
+  throw AgreedFailure(message + " (on process " + std::to_string(failed) + " of " + std::to_string(size_) + ")");
 }
 
 void MpiDistribution::gather(const ParticleStore& local, ParticleStore& global) {
@@ -356,8 +389,30 @@ std::vector<std::uint64_t> MpiDistribution::concatenate(std::span<const std::uin
 }
 
 double MpiDistribution::sum(double value) {
-  MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  sum_each(std::span(&value, 1));
   return value;
+}
+
+void MpiDistribution::sum_each(std::span<double> values) {
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+double MpiDistribution::largest(double value) {
+  MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return value;
+}
+
+void MpiDistribution::share_with_halo(std::vector<std::uint8_t>& values) {
+  std::vector<std::vector<std::byte>> outgoing(static_cast<std::size_t>(size_));
+  for (int r = 0; r < size_; ++r)
+    if (r != rank_)
+      for (const std::uint32_t i : sent_[static_cast<std::size_t>(r)]) outgoing[static_cast<std::size_t>(r)].push_back(std::byte{values[i]});
+  const std::vector<std::byte> received = all_to_all(outgoing);  // in the halo's order
+  if (owned_ + received.size() != values.size())
+    throw std::logic_error("MpiDistribution::share_with_halo: " + std::to_string(received.size()) + " values for a halo of " +
+                           std::to_string(values.size() - owned_));
+  std::transform(received.begin(), received.end(), values.begin() + static_cast<std::ptrdiff_t>(owned_),
+                 [](std::byte b) { return std::to_integer<std::uint8_t>(b); });
 }
 
 void MpiDistribution::summarise(Json::Value& summary) {
@@ -372,8 +427,9 @@ void MpiDistribution::summarise(Json::Value& summary) {
   s["halo_depth_supports"] = static_cast<Json::UInt64>(halo_depth_);
   s["cuts"] = static_cast<Json::UInt64>(rebalances_);
   s["last_imbalance"] = imbalance_;  // the heaviest process's load over the mean, weighted as cut()
-  s["halo_refreshes"] = static_cast<Json::UInt64>(refreshes_);  // steps whose halo was kept, its values sent again
+  s["halo_refreshes"] = static_cast<Json::UInt64>(refreshes_);  // steps (sub-steps) whose halo was kept, its values sent again
   s["halos_chosen"] = static_cast<Json::UInt64>(exchanges_);
+  if (options_.time_bins) s["halos_chosen_between_sub_steps"] = static_cast<Json::UInt64>(mid_step_halos_);
   const char* names[fields] = {"own_particles", "halo_copies", "exchange_seconds", "wait_seconds", "migrated_in",
                                "bytes_sent"};
   for (int f = 0; f < fields; ++f)

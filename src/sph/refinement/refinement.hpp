@@ -56,8 +56,8 @@
 #include "sph/neighbours/neighbour_list.hpp"
 #include "sph/neighbours/neighbour_search.hpp"
 #include "sph/particles/cell_grid.hpp"
+#include "sph/particles/own_particles.hpp"
 #include "sph/particles/particle_store.hpp"
-#include "sph/physics/pass.hpp"
 
 namespace sph {
 

@@ -29,15 +29,24 @@ Json::Value comparison_json(const Comparison& c) {
   return v;
 }
 
-// Final value and largest absolute value over time of one error column.
+// Final value and largest absolute value over time of one error column, and the mean absolute
+// value over the run's second half (an error that oscillates, as at rest, has a final sample
+// anywhere in its swing).
 Json::Value error_history(const std::vector<double>& times, const std::vector<std::vector<double>>& values,
                           std::size_t column) {
   Json::Value v;
-  double worst = 0.0;
-  for (const auto& row : values) worst = std::max(worst, std::abs(row[column]));
+  double worst = 0.0, late_sum = 0.0;
+  std::size_t late = 0;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    worst = std::max(worst, std::abs(values[k][column]));
+    if (times[k] < 0.5 * times.back()) continue;
+    late_sum += std::abs(values[k][column]);
+    ++late;
+  }
   v["final"] = values.empty() ? 0.0 : values.back()[column];
   v["final_time"] = times.empty() ? 0.0 : times.back();
   v["max_over_time"] = worst;
+  v["mean_over_second_half"] = late > 0 ? late_sum / static_cast<double>(late) : 0.0;
   return v;
 }
 

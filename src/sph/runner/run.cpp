@@ -380,6 +380,8 @@ class Run {
       if (s.isMember("refinement"))
         for (const char* count : {"split_particles", "merged_groups"})
           s["refinement"][count] = static_cast<Json::UInt64>(total(s["refinement"][count].asDouble()));
+      if (s.isMember("time_bins"))
+        s["time_bins"]["particle_evaluations"] = static_cast<Json::UInt64>(total(s["time_bins"]["particle_evaluations"].asDouble()));
       for (const std::string& name : s["openings"].getMemberNames()) {
         Json::Value& o = s["openings"][name];
         for (const char* mass : {"mass_in", "mass_out"}) o[mass] = total(o[mass].asDouble());

@@ -48,8 +48,13 @@ void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts,
 SolverOptions options_of_a_process(const SolverOptions& options, Distribution& distribution) {
   SolverOptions own = options;
   own.sort_interval = 0;
-  own.own = {distribution.own_particles(), [&distribution](double value) { return distribution.sum(value); },
-             [&distribution](std::span<const std::uint64_t> values) { return distribution.concatenate(values); }};
+  Distribution* d = &distribution;
+  own.own = {.count = distribution.own_particles(),
+             .sum = [d](std::span<double> values) { d->sum_each(values); },
+             .max = [d](double value) { return d->largest(value); },
+             .concatenate = [d](std::span<const std::uint64_t> values) { return d->concatenate(values); },
+             .share = [d](std::vector<std::uint8_t>& values) { d->share_with_halo(values); },
+             .refresh = [d](ParticleStore& local, std::size_t& count) { return d->refresh_halo(local, count); }};
   return own;
 }
 
@@ -78,7 +83,6 @@ std::vector<ProcessShare> estimate_shares(const ParticleStore& store, int proces
 
 std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                  const SolverOptions& options) {
-  distribution.refuse_unsupported(options);
   // The solver's first evaluation reads less far than its step; a step that reads further than
   // this first halo (deep open boundaries) is built again over a deeper one.
   std::size_t first_depth = 12;
@@ -95,7 +99,6 @@ std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, con
 
 std::unique_ptr<Solver> resume_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                   const SolverOptions& options, io::Archive& processes) {
-  distribution.refuse_unsupported(options);
   distribution.resume(processes, global, local, options);
   return std::make_unique<Solver>(local, options_of_a_process(options, distribution), distribution.resumed_solver_state());
 }

@@ -34,8 +34,6 @@ class Distribution {
   virtual ~Distribution() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
-  // Throws std::invalid_argument naming what a scene asks for that does not run over processes yet.
-  virtual void refuse_unsupported(const SolverOptions& options) const = 0;
   // Keeps in `local` this process's share of `global` (the same particles on every process) and
   // a halo `halo_depth` supports of the largest h deep around it. The distribution re-sorts its
   // own particles every options.sort_interval steps: the solver's sort (give it 0) would mix them
@@ -67,8 +65,18 @@ class Distribution {
   virtual void resume(io::Archive& part, const ParticleStore& global, ParticleStore& local, const SolverOptions& options) = 0;
   // After resume(): this process's solver's state in the checkpoint.
   virtual io::Archive& resumed_solver_state() = 0;
-  // The sum over processes (counters each process keeps of its own particles).
+  // The sum over processes (counters each process keeps of its own particles), of one value or
+  // of each of several in place; the largest.
   virtual double sum(double value) = 0;
+  virtual void sum_each(std::span<double> values) = 0;
+  virtual double largest(double value) = 0;
+  // The halo's entries of a per-particle value (one a particle of `local`) set to their owners'.
+  virtual void share_with_halo(std::vector<std::uint8_t>& values) = 0;
+  // Between the sub-steps of time bins, on every process: the halo's copies take their owners'
+  // values, or, where an own particle has moved too far for the halo, the halo is chosen again
+  // (the own particles migrate, `own` becomes their count) and true says the store was renumbered.
+  // A SimulationError one process met in the sub-step is thrown on every one.
+  virtual bool refresh_halo(ParticleStore& local, std::size_t& own) = 0;
   // Every process's values, in process order, on every process (the sources of new particles,
   // whose ids the processes agree on).
   virtual std::vector<std::uint64_t> concatenate(std::span<const std::uint64_t> values) = 0;
@@ -81,7 +89,6 @@ class Distribution {
 
 // This process's solver of its share of `global`: `local` holds the share and a first halo deeper
 // than any scheme's for the solver's initial evaluation, then the halo the solver's step needs.
-// Throws std::invalid_argument for a scene that does not run over processes yet.
 std::unique_ptr<Solver> start_distributed_solver(Distribution& distribution, const ParticleStore& global, ParticleStore& local,
                                                  const SolverOptions& options);
 // The same, continued from a checkpoint: `global` holds its gathered particles, `processes` the

@@ -526,6 +526,9 @@ void Solver::shift_each(std::span<const double> steps) {
 void Solver::change_particles() {
   bool changed = false;
   if (refinement_) {
+    // Time bins: the criteria read the particles where they are, not where the coarse step's
+    // search found them (over processes, a halo chosen mid-step has renumbered those lists).
+    if (options_.time_bins) build_neighbours();
     const std::size_t before = store_.size();
     const std::size_t split = refinement_->split(store_, neighbours_, options_.own);
     const std::size_t merged = refinement_->merge(store_, neighbours_, options_.own);
@@ -573,11 +576,17 @@ StepReport Solver::step_of(StepReport report) {
 
 double Solver::own_time_step(std::size_t i) const { return particle_time_step(store_, i, options_.time_step, options_.eos); }
 
+bool Solver::refresh_halo() { return options_.own.refresh && options_.own.refresh(store_, options_.own.count); }
+
+void Solver::store_renumbered() {
+  if (options_.time_bins) search(false);
+}
+
 StepReport Solver::step_in_bins(double max_dt) {
   BinChoice bins;
   profile_.time(StepProfile::time_step, [&] {
     particle_time_steps(store_, options_.time_step, options_.eos, particle_steps_);
-    bins = assign_time_bins(store_, particle_steps_, neighbours_, *options_.time_bins, max_dt);
+    bins = assign_time_bins(store_, particle_steps_, neighbours_, *options_.time_bins, max_dt, options_.own);
   });
   if (!(bins.dt > 0.0) || !std::isfinite(bins.dt)) {
     std::ostringstream os;
@@ -585,7 +594,7 @@ StepReport Solver::step_in_bins(double max_dt) {
     throw SimulationError(os.str());
   }
   sorted_this_step_ = false;
-  for (const std::uint8_t k : store_.bin) particle_evaluations_ += std::size_t{1} << k;
+  for (std::size_t i = 0; i < own_particles(); ++i) particle_evaluations_ += std::size_t{1} << store_.bin[i];
   scheme_.step_in_bins(store_, time_, bins, steps_, *this, profile_);
   time_ += bins.dt;
   ++steps_;

@@ -218,6 +218,9 @@ class Solver final : private StepServices {
   // distribution's exchange changed them), and the last step changed the own particles' set
   // (outlets, escapes), or not.
   void set_own_particles(std::size_t count) { options_.own.count = count; }
+  // The distribution numbered the store anew between steps (a halo chosen again): time bins,
+  // whose step starts from the lists, search again.
+  void store_renumbered();
   std::size_t own_particles() const { return options_.own.of(store_.size()); }
   bool changed_particles() const { return changed_particles_; }
   // Fluid particles gone so far: into an outlet (drained), or escaped under EscapePolicy::remove,
@@ -280,6 +283,7 @@ class Solver final : private StepServices {
   void shift_each(std::span<const double> steps) override;
   void change_particles() override;
   double own_time_step(std::size_t i) const override;
+  bool refresh_halo() override;
 
   ParticleStore& store_;
   SolverOptions options_;

@@ -42,15 +42,24 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
   integrate([&] {
     if (!started_) start_half_steps(s, smoothing_length);
     started_ = true;
-    particle_step_.resize(s.size());
-    ending_.resize(s.size());
-    parallel_for_particles(s.size(), [&](std::size_t i) { particle_step_[i] = std::ldexp(bins.dt, -s.bin[i]); });
   });
   for (std::size_t sub = 0; sub < sub_steps; ++sub) {
     const bool last = sub + 1 == sub_steps;
+    // Over processes the halo takes its owners' state (their bins among it); a halo chosen again
+    // renumbered the store, and the particles starting a step are listed again for the shift.
+    const bool renumbered = sub > 0 && services.refresh_halo();
+    integrate([&] {
+      particle_step_.resize(s.size());
+      ending_.resize(s.size());
+      parallel_for_particles(s.size(), [&](std::size_t i) {
+        particle_step_[i] = std::ldexp(bins.dt, -s.bin[i]);
+        ending_[i] = sub % period(i) == 0;
+      });
+    });
+    if (renumbered && options_.shifting) services.search_listed(ending_);
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
-        if (sub % period(i) != 0) return;  // not starting a step
+        if (!ending_[i]) return;  // not starting a step
         const double tau = particle_step_[i], tau_bar = 0.5 * (s.dt_previous[i] + tau);
         s.dt_previous[i] = tau;
         if (density) {
@@ -110,7 +119,6 @@ void Scheme::wake(ParticleStore& s, const BinChoice& bins, std::span<const std::
     int k = s.bin[i];
     while (k < bins.depth && std::ldexp(bins.dt, -k) > own) ++k;
     s.bin[i] = static_cast<std::uint8_t>(k);
-    particle_step_[i] = std::ldexp(bins.dt, -k);
   });
 }
 

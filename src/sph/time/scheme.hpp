@@ -81,6 +81,10 @@ class StepServices {
   virtual void change_particles() = 0;
   // Local time stepping: particle i's own step limit at its present state (time_bins.hpp).
   virtual double own_time_step(std::size_t i) const = 0;
+  // A run over processes, between the sub-steps of time bins: the halo's copies take their
+  // owners' state; true when the halo was chosen again and the store renumbered (the lists are then
+  // those of the particles before). One process: nothing to do.
+  virtual bool refresh_halo() { return false; }
 };
 
 // What the scene switched on that changes the list of stages.

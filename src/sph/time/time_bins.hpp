@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sph/neighbours/neighbour_list.hpp"
+#include "sph/particles/own_particles.hpp"
 #include "sph/particles/particle_store.hpp"
 #include "sph/physics/equation_of_state.hpp"
 #include "sph/time/time_step.hpp"
@@ -50,9 +51,11 @@ inline constexpr double sub_step_cost = 4.0;
 // Chooses the coarse step that costs least, between dt_min and dt_min 2^(bins - 1) (dt_min the
 // smallest particle's step) and no longer than max_dt, and writes each particle's bin into
 // store.bin: the smallest k with dt / 2^k <= its own step, raised by the neighbour rule over
-// `neighbours` (full lists).
+// `neighbours` (full lists). Over processes (`own`) the costs are of every process's own
+// particles, and each sweep of the neighbour rule reads the halo's bins from their owners.
 BinChoice assign_time_bins(ParticleStore& store, const ParticleSteps& steps, const NeighbourList& neighbours,
-                           const TimeBinOptions& options, double max_dt = std::numeric_limits<double>::infinity());
+                           const TimeBinOptions& options, double max_dt = std::numeric_limits<double>::infinity(),
+                           const OwnParticles& own = {});
 
 // How many particles each bin holds (index: bin).
 std::vector<std::size_t> bin_counts(const ParticleStore& store);
