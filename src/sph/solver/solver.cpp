@@ -289,7 +289,7 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
     if (scheme.smoothing_length_from_state)
       throw std::invalid_argument("time_bins need h fixed or integrated by (26) (smoothing_length: rate): (24), (25) "
                                   "and AKDE set every particle's h at each search, also of particles between their steps");
-    if (options_.time_bins->bins < 1 || options_.time_bins->bins > 8)
+    if (options_.time_bins->bins < 1 || options_.time_bins->bins > most_time_bins)
       throw std::invalid_argument("time_bins.bins is " + std::to_string(options_.time_bins->bins) +
                                   "; choose 1 to 8 bins (steps of dt down to dt / 128)");
     store_.enable(OptionalField::time_bin);
@@ -585,7 +585,7 @@ void Solver::store_renumbered() {
 StepReport Solver::step_in_bins(double max_dt) {
   BinChoice bins;
   profile_.time(StepProfile::time_step, [&] {
-    particle_time_steps(store_, options_.time_step, options_.eos, particle_steps_);
+    particle_time_steps(store_, options_.time_step, options_.eos, particle_steps_, own_particles());
     bins = assign_time_bins(store_, particle_steps_, neighbours_, *options_.time_bins, max_dt, options_.own);
   });
   if (!(bins.dt > 0.0) || !std::isfinite(bins.dt)) {

@@ -19,6 +19,7 @@
 #include "sph/time/particle_updates.hpp"
 #include "sph/time/scheme.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,7 +39,13 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
   const std::size_t sub_steps = std::size_t{1} << bins.depth;
   const double delta = std::ldexp(bins.dt, -bins.depth);
   const auto integrate = [&](auto&& f) { profile.time(StepProfile::integrate, f); };
-  const auto period = [&](std::size_t i) { return std::size_t{1} << (bins.depth - s.bin[i]); };  // sub-steps a step
+  // A bin's step and its sub-steps less one (a power of two's mask), per bin rather than per particle.
+  std::array<double, most_time_bins> bin_step{};
+  std::array<std::size_t, most_time_bins> bin_mask{};
+  for (int k = 0; k <= bins.depth; ++k) {
+    bin_step[static_cast<std::size_t>(k)] = std::ldexp(bins.dt, -k);
+    bin_mask[static_cast<std::size_t>(k)] = (std::size_t{1} << (bins.depth - k)) - 1;
+  }
   integrate([&] {
     if (!started_) start_half_steps(s, smoothing_length);
     started_ = true;
@@ -52,8 +59,8 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
       particle_step_.resize(s.size());
       ending_.resize(s.size());
       parallel_for_particles(s.size(), [&](std::size_t i) {
-        particle_step_[i] = std::ldexp(bins.dt, -s.bin[i]);
-        ending_[i] = sub % period(i) == 0;
+        particle_step_[i] = bin_step[s.bin[i]];
+        ending_[i] = (sub & bin_mask[s.bin[i]]) == 0;
       });
     });
     if (renumbered && options_.shifting) services.search_listed(ending_);
@@ -80,9 +87,9 @@ void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std
     if (options_.shifting) profile.time(StepProfile::shift, [&] { services.shift_each(particle_step_); });
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
-        const std::size_t into = (sub + 1) % period(i);  // sub-steps into the particle's step
+        const std::size_t mask = bin_mask[s.bin[i]], into = (sub + 1) & mask;  // sub-steps into the particle's step
         ending_[i] = into == 0;
-        const double ahead = static_cast<double>(into == 0 ? period(i) : into) * delta - 0.5 * particle_step_[i];
+        const double ahead = static_cast<double>(into == 0 ? mask + 1 : into) * delta - 0.5 * particle_step_[i];
         if (density) {
           if (smoothing_length) s.h[i] = s.h_half[i] + ahead * smoothing_length_rate(s, i);
           s.rho[i] = floored_density(s, i, s.rho_half[i] + ahead * s.drho_dt[i], floor);

@@ -22,20 +22,24 @@
 
 namespace sph {
 
+inline constexpr int most_time_bins = 8;  // steps down to dt / 128
+
 struct TimeBinOptions {
-  int bins = 4;  // at most this many: steps of dt, dt/2, ... dt/2^(bins-1)
+  int bins = 4;  // at most this many (1 to most_time_bins): steps of dt, dt/2, ... dt/2^(bins-1)
 };
 
 // One particle's own step from the limits of time_step.hpp, and which limit set it.
 double particle_time_step(const ParticleStore& store, std::size_t i, const TimeStepOptions& options,
                           const TaitEquationOfState& eos, TimeStepLimit* limit = nullptr);
-// Each particle's own step, and which limit set it.
+// Each particle's own step, which limit set it, and the first of the own particles (the first
+// `own` of the store) with the smallest step (`own` when there are none).
 struct ParticleSteps {
   std::vector<double> dt;
   std::vector<TimeStepLimit> limit;
+  std::size_t finest = 0;
 };
 void particle_time_steps(const ParticleStore& store, const TimeStepOptions& options, const TaitEquationOfState& eos,
-                         ParticleSteps& steps);
+                         ParticleSteps& steps, std::size_t own = std::numeric_limits<std::size_t>::max());
 
 struct BinChoice {
   double dt = 0.0;  // the coarse step
