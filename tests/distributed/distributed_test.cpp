@@ -273,6 +273,32 @@ TEST(Distributed, AHaloOfOneSupportIsNotEnough) {
   EXPECT_GT(std::max({d.position, d.velocity, d.density}), 1e-6);
 }
 
+// A process that fails mid-step (here its search meets a particle with no position) says so at the
+// next collective another process asks for (the tank's AKDE mean after the search), and every
+// process stops with its message: none is left waiting in a collective the failed one never enters.
+TEST(Distributed, AFailureOnOneProcessMidStepStopsEveryProcessWithItsMessage) {
+  if (processes() == 1) GTEST_SKIP() << "one process cannot fail alone";
+  const Scene scene = parse_scene(std::string(find_builtin_scene("tank_drain")->yaml), "tank_drain",
+                                  {"parameters.resolution=60", "neighbour_skin=0"});  // a search every step
+  const BuiltScene built = build_scene(scene);
+  MpiDistribution distribution(MPI_COMM_WORLD);
+  ParticleStore local;
+  const auto solver = start_distributed_solver(distribution, built.particles, local, built.solver);
+  constexpr double no_output = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) distribution.step(*solver, local, no_output);
+  const int last = processes() - 1;
+  if (distribution.rank() == last) local.x[0] = std::numeric_limits<double>::quiet_NaN();  // an own particle
+  std::string message;
+  try {
+    distribution.step(*solver, local, no_output);
+  } catch (const SimulationError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("non-finite position"), std::string::npos) << message;
+  EXPECT_NE(message.find("(on process " + std::to_string(last) + " of " + std::to_string(processes()) + ")"), std::string::npos)
+      << message;
+}
+
 // What a user runs: sph's run of the scene over the processes writes the serial run's numbers.
 TEST(Distributed, RunOfASceneGivesTheSerialNumbers) {
   const Scene scene = parse_scene(std::string(dam_break()), "dam_break", {"parameters.resolution=20", "end_time=0.03"});

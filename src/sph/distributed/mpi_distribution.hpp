@@ -52,6 +52,7 @@ class MpiDistribution final : public Distribution {
   void share_with_halo(std::vector<std::uint8_t>& values) override;
   bool refresh_halo(ParticleStore& local, std::size_t& own) override;
   std::vector<std::uint64_t> concatenate(std::span<const std::uint64_t> values) override;
+  void agree_none_failed() override { agree_on_failure(""); }
   bool first_says(bool value) override;
   void summarise(Json::Value& summary) override;
   void prepare_checkpoint(Solver& solver) override;

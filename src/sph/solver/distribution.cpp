@@ -43,17 +43,34 @@ void bisect(const ParticleStore& s, std::vector<std::uint32_t> which, int parts,
   bisect(s, {which.begin() + static_cast<std::ptrdiff_t>(split), which.end()}, parts - left, high, regions, members);
 }
 
-// The solver of a process: its own particles, and sums over the processes; the distribution
-// sorts the own particles (the solver's sort would mix them with the halo).
+// The solver of a process: its own particles, and sums over the processes, each first hearing
+// whether a process failed mid-step; the distribution sorts the own particles (the solver's sort
+// would mix them with the halo).
 SolverOptions options_of_a_process(const SolverOptions& options, Distribution& distribution) {
   SolverOptions own = options;
   own.sort_interval = 0;
   Distribution* d = &distribution;
   own.own = {.count = distribution.own_particles(),
-             .sum = [d](std::span<double> values) { d->sum_each(values); },
-             .max = [d](double value) { return d->largest(value); },
-             .concatenate = [d](std::span<const std::uint64_t> values) { return d->concatenate(values); },
-             .share = [d](std::vector<std::uint8_t>& values) { d->share_with_halo(values); },
+             .sum =
+                 [d](std::span<double> values) {
+                   d->agree_none_failed();
+                   d->sum_each(values);
+                 },
+             .max =
+                 [d](double value) {
+                   d->agree_none_failed();
+                   return d->largest(value);
+                 },
+             .concatenate =
+                 [d](std::span<const std::uint64_t> values) {
+                   d->agree_none_failed();
+                   return d->concatenate(values);
+                 },
+             .share =
+                 [d](std::vector<std::uint8_t>& values) {
+                   d->agree_none_failed();
+                   d->share_with_halo(values);
+                 },
              .refresh = [d](ParticleStore& local, std::size_t& count) { return d->refresh_halo(local, count); }};
   return own;
 }

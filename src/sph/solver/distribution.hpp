@@ -80,6 +80,10 @@ class Distribution {
   // Every process's values, in process order, on every process (the sources of new particles,
   // whose ids the processes agree on).
   virtual std::vector<std::uint64_t> concatenate(std::span<const std::uint64_t> values) = 0;
+  // Mid-step, before each collective the solver asks for (SolverOptions::own): a SimulationError
+  // that another process met since the last collective is thrown here on every process, so that
+  // none waits in a collective the failed one never enters (refresh_halo() does it itself).
+  virtual void agree_none_failed() = 0;
   // The first process's value, on every process: its decisions (stop here) are every process's.
   virtual bool first_says(bool value) = 0;
   // What summary.json says of the decomposition: processes, particles a process, halo and
