@@ -126,6 +126,110 @@ TEST(Solver, TimeBinsConserveMassAndDriftInMomentum) {
   EXPECT_LT(drift[1], 1e-2);
 }
 
+// A plane sound wave (u = u0 sin(k x), p = rho0 c0 u: it travels to +x) along a periodic channel
+// 1 m long, 50 particles to the wavelength, no viscosity to speak of.
+constexpr std::string_view sound_wave_scene = R"(
+name: sound_wave
+parameters:
+  L: 1.0
+  c: 10.0
+  u0: 0.01
+  p_b: 0
+dp: L/50
+kernel: wendland
+integrator: leapfrog
+rho0: 1000
+c0: c
+viscosity: 1.0e-6
+gravity: [0, 0]
+fluid:
+  - rectangle: [0, 0, L, L/5]
+    velocity: [u0*sin(2*pi*x/L), 0]
+    pressure: p_b + 1000*c*u0*sin(2*pi*x/L)
+domain:
+  box: [0, 0, L, L/5]
+  periodic: xy
+)";
+
+// The wave's amplitude: the velocity's Fourier mode k = 2 pi / L over the fluid, by volume.
+double wave_amplitude(const ParticleStore& s) {
+  constexpr double length = 1.0, area = 0.2;
+  const double k = 2.0 * std::acos(-1.0) / length;
+  double re = 0.0, im = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double volume = s.m[i] / s.rho[i];
+    re += volume * s.vx[i] * std::cos(k * s.x[i]);
+    im += volume * s.vx[i] * std::sin(k * s.x[i]);
+  }
+  return 2.0 * std::hypot(re, im) / area;
+}
+
+// The amplitude every 0.025 s to 0.2 s (two periods).
+std::vector<double> sound_wave_amplitudes(const std::vector<std::string>& sets, std::size_t& steps, std::size_t& sub_steps) {
+  BuiltScene built = build_scene(parse_scene(std::string(sound_wave_scene), "sound_wave", sets));
+  Solver solver(built.particles, built.solver);
+  std::vector<double> amplitudes;
+  for (int sample = 1; sample <= 8; ++sample) {
+    const double t = 0.025 * sample;
+    while (solver.time() < t - 1e-12) solver.step(t - solver.time());
+    amplitudes.push_back(wave_amplitude(built.particles));
+  }
+  steps = solver.steps();
+  sub_steps = solver.sub_steps();
+  return amplitudes;
+}
+
+// The wave crosses a boundary between time bins four times in two periods: the channel's right
+// half is split once (its particles' own steps are half the left's), and with bins those take
+// two sub-steps to the others' one. The refinement's edges move the amplitude by up to 1.5 % (the jump
+// in resolution: without bins as with them); the bins add at most 0.1 % of u0 to that (measured:
+// 2.2e-4). Unrefined, the wave keeps its amplitude within 0.2 % over the two periods.
+TEST(Solver, ASoundWaveCrossingTimeBinsKeepsItsAmplitude) {
+  constexpr double u0 = 0.01;
+  std::size_t steps = 0, sub_steps = 0;
+  for (const double a : sound_wave_amplitudes({}, steps, sub_steps)) EXPECT_NEAR(a, u0, 2e-3 * u0);
+  const std::vector<std::string> refined = {"refinement.zones=[{rectangle: [L/2, 0, L, L/5]}]", "refinement.transition=4"};
+  std::vector<std::string> binned = refined;
+  binned.push_back("time_bins=on");
+  const std::vector<double> without = sound_wave_amplitudes(refined, steps, sub_steps);
+  const std::vector<double> with = sound_wave_amplitudes(binned, steps, sub_steps);
+  EXPECT_GE(sub_steps, 2 * steps - steps / 10) << "the split half did not take two sub-steps a coarse step";
+  for (std::size_t k = 0; k < with.size(); ++k) {
+    std::printf("t = %.3f s: amplitude / u0 %.6f without bins, %.6f with\n", 0.025 * double(k + 1), without[k] / u0,
+                with[k] / u0);
+    EXPECT_NEAR(with[k], without[k], 1e-3 * u0) << "at t = " << 0.025 * double(k + 1) << " s";
+  }
+}
+
+// The largest speed of the channel's fluid at rest under a background pressure of 1 % of
+// rho0 c0^2 (the pressure term is then felt), over 0.2 s.
+double peak_speed_at_rest(std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"parameters.u0=0", "parameters.p_b=1000"});
+  BuiltScene built = build_scene(parse_scene(std::string(sound_wave_scene), "sound_wave", sets));
+  const ParticleStore& s = built.particles;
+  Solver solver(built.particles, built.solver);
+  double peak = 0.0;
+  while (solver.time() < 0.2) {
+    solver.step(0.2 - solver.time());
+    for (std::size_t i = 0; i < s.size(); ++i) peak = std::max(peak, std::hypot(s.vx[i], s.vy[i]));
+  }
+  return peak;
+}
+
+// A lattice at rest: unrefined (one bin) it stays at rest to round-off; with its right half split
+// (two bins), the jump in resolution drives a current (1.5e-3 c0: the zone edge of
+// docs/reports/refinement.md), and the bins leave it as it is without them (measured: the same
+// peak to 5 digits).
+TEST(Solver, ALatticeAtRestInTwoTimeBinsMovesNoMoreThanWithout) {
+  EXPECT_LT(peak_speed_at_rest({"time_bins=on"}), 1e-12);
+  const std::vector<std::string> refined = {"refinement.zones=[{rectangle: [L/2, 0, L, L/5]}]", "refinement.transition=4"};
+  std::vector<std::string> binned = refined;
+  binned.push_back("time_bins=on");
+  const double without = peak_speed_at_rest(refined), with = peak_speed_at_rest(binned);
+  std::printf("peak speed at rest, split half: %.6e m/s without bins, %.6e with\n", without, with);
+  EXPECT_LT(with, 1.02 * without);
+}
+
 // Water at rest in a tank stays at rest: after 1 s (about 12 acoustic crossings of the depth)
 // the mean pressure of the bottom row of fluid is within 5% of rho g (H - dp/2), and the largest
 // speed is below 2% of sqrt(g H). Measured at this resolution: see the printed values.
