@@ -14,8 +14,9 @@
 #     the elliptical drop, the Taylor-Green vortex, Poiseuille's start-up and the dam break against
 #     its finest run, each run timed three times; about an hour, on all threads), and the default's
 #     study at 3200 fluid particles (docs/studies/default.yaml, stability.md; 12 minutes), and
-#   - the time bins' table of refinement.md (scripts/compare_time_bins.sh into OUT/time_bins, on 2
-#     threads; 10 minutes).
+#   - the time bins' tables of refinement.md (scripts/compare_time_bins.sh and
+#     scripts/compare_tank_time_bins.sh into OUT/time_bins and OUT/tank_time_bins, on 2 threads;
+#     20 minutes).
 # Then tabulates the runs (sph compare) into OUT/*.md, plots the dam breaks, and checks every row
 # of scripts/validation_rows.tsv (scripts/validation_table.py: OUT/validation_table.md, printed;
 # the exit status is 1 when a row is outside its tolerance or was not run).
@@ -72,6 +73,8 @@ for study in convergence_elliptical_drop convergence_taylor_green convergence_po
   "$sph" study "docs/studies/$study.yaml" --out "$out/studies/$study" > "$out/$study.log" 2>&1 ||
     echo "the study $study failed: $out/$study.log"
 done
-OUT="$out/time_bins" scripts/compare_time_bins.sh > "$out/time_bins.log" 2>&1 || echo "the time bins' comparison failed: $out/time_bins.log"
+for bins in time_bins tank_time_bins; do
+  OUT="$out/$bins" "scripts/compare_$bins.sh" > "$out/$bins.log" 2>&1 || echo "scripts/compare_$bins.sh failed: $out/$bins.log"
+done
 echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md, $out/studies/*/"
 scripts/validation_table.py "$out"
