@@ -274,8 +274,9 @@ TEST(Distributed, AHaloOfOneSupportIsNotEnough) {
 }
 
 // A process that fails mid-step (here its search meets a particle with no position) says so at the
-// next collective another process asks for (the tank's AKDE mean after the search), and every
-// process stops with its message: none is left waiting in a collective the failed one never enters.
+// next collective another process asks for in that step (the tank's AKDE mean and outflow layer
+// have them; without the agreement OpenMPI fails the run), and every process stops with its
+// message: none is left waiting in a collective the failed one never enters.
 TEST(Distributed, AFailureOnOneProcessMidStepStopsEveryProcessWithItsMessage) {
   if (processes() == 1) GTEST_SKIP() << "one process cannot fail alone";
   const Scene scene = parse_scene(std::string(find_builtin_scene("tank_drain")->yaml), "tank_drain",
