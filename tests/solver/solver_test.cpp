@@ -151,6 +151,14 @@ domain:
   periodic: xy
 )";
 
+// The channel's right half split once: its particles' own steps are half the left's.
+const std::vector<std::string> right_half_split = {"refinement.zones=[{rectangle: [L/2, 0, L, L/5]}]", "refinement.transition=4"};
+
+std::vector<std::string> with_bins(std::vector<std::string> sets) {
+  sets.push_back("time_bins=on");
+  return sets;
+}
+
 // The wave's amplitude: the velocity's Fourier mode k = 2 pi / L over the fluid, by volume.
 double wave_amplitude(const ParticleStore& s) {
   constexpr double length = 1.0, area = 0.2;
@@ -179,20 +187,17 @@ std::vector<double> sound_wave_amplitudes(const std::vector<std::string>& sets, 
   return amplitudes;
 }
 
-// The wave crosses a boundary between time bins four times in two periods: the channel's right
-// half is split once (its particles' own steps are half the left's), and with bins those take
-// two sub-steps to the others' one. The refinement's edges move the amplitude by up to 1.5 % (the jump
-// in resolution: without bins as with them); the bins add at most 0.1 % of u0 to that (measured:
-// 2.2e-4). Unrefined, the wave keeps its amplitude within 0.2 % over the two periods.
+// The wave crosses a boundary between time bins four times in two periods: with the channel's
+// right half split and bins on, the split particles take two sub-steps to the others' one. The
+// refinement's edges move the amplitude by up to 1.5 % (the jump in resolution: without bins as
+// with them); the bins add at most 0.1 % of u0 to that (measured: 2.2e-4). Unrefined, the wave
+// keeps its amplitude within 0.2 % over the two periods.
 TEST(Solver, ASoundWaveCrossingTimeBinsKeepsItsAmplitude) {
   constexpr double u0 = 0.01;
   std::size_t steps = 0, sub_steps = 0;
   for (const double a : sound_wave_amplitudes({}, steps, sub_steps)) EXPECT_NEAR(a, u0, 2e-3 * u0);
-  const std::vector<std::string> refined = {"refinement.zones=[{rectangle: [L/2, 0, L, L/5]}]", "refinement.transition=4"};
-  std::vector<std::string> binned = refined;
-  binned.push_back("time_bins=on");
-  const std::vector<double> without = sound_wave_amplitudes(refined, steps, sub_steps);
-  const std::vector<double> with = sound_wave_amplitudes(binned, steps, sub_steps);
+  const std::vector<double> without = sound_wave_amplitudes(right_half_split, steps, sub_steps);
+  const std::vector<double> with = sound_wave_amplitudes(with_bins(right_half_split), steps, sub_steps);
   EXPECT_GE(sub_steps, 2 * steps - steps / 10) << "the split half did not take two sub-steps a coarse step";
   for (std::size_t k = 0; k < with.size(); ++k) {
     std::printf("t = %.3f s: amplitude / u0 %.6f without bins, %.6f with\n", 0.025 * double(k + 1), without[k] / u0,
@@ -222,10 +227,7 @@ double peak_speed_at_rest(std::vector<std::string> sets) {
 // peak to 5 digits).
 TEST(Solver, ALatticeAtRestInTwoTimeBinsMovesNoMoreThanWithout) {
   EXPECT_LT(peak_speed_at_rest({"time_bins=on"}), 1e-12);
-  const std::vector<std::string> refined = {"refinement.zones=[{rectangle: [L/2, 0, L, L/5]}]", "refinement.transition=4"};
-  std::vector<std::string> binned = refined;
-  binned.push_back("time_bins=on");
-  const double without = peak_speed_at_rest(refined), with = peak_speed_at_rest(binned);
+  const double without = peak_speed_at_rest(right_half_split), with = peak_speed_at_rest(with_bins(right_half_split));
   std::printf("peak speed at rest, split half: %.6e m/s without bins, %.6e with\n", without, with);
   EXPECT_LT(with, 1.02 * without);
 }
