@@ -812,7 +812,8 @@ void read_time_stepping(const SceneSection& top, Scene& scene) {
   if (const auto bins = top.switchable_section("time_bins")) {
     TimeBinOptions b;
     b.bins = whole_at_least(*bins, "bins", b.bins, 1);
-    require(b.bins <= 8, *bins, "bins", "at most 8 (steps down to dt / 128)");
+    require(b.bins <= most_time_bins, *bins, "bins",
+            "at most " + std::to_string(most_time_bins) + " (steps down to dt / " + std::to_string(1 << (most_time_bins - 1)) + ")");
     bins->finish();
     scene.solver.time_bins = b;
   }

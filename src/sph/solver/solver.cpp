@@ -291,7 +291,8 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
                                   "and AKDE set every particle's h at each search, also of particles between their steps");
     if (options_.time_bins->bins < 1 || options_.time_bins->bins > most_time_bins)
       throw std::invalid_argument("time_bins.bins is " + std::to_string(options_.time_bins->bins) +
-                                  "; choose 1 to 8 bins (steps of dt down to dt / 128)");
+                                  "; choose 1 to " + std::to_string(most_time_bins) + " bins (steps of dt down to dt / " +
+                                  std::to_string(1 << (most_time_bins - 1)) + ")");
     store_.enable(OptionalField::time_bin);
   }
   if (options_.neighbour_skin > 0.0) {

@@ -37,7 +37,6 @@ void particle_time_steps(const ParticleStore& s, const TimeStepOptions& o, const
                          ParticleSteps& steps, std::size_t own) {
   const std::size_t n = s.size(), mine = std::min(own, n);
   steps.dt.resize(n);
-  steps.limit.resize(n);
   // The finest own particle found in the same pass: a NaN first (the step fails on it), then the
   // smaller step, then the lower index, so that every thread count finds the same one.
   const auto finer = [&](std::size_t a, std::size_t b) {
@@ -51,13 +50,14 @@ void particle_time_steps(const ParticleStore& s, const TimeStepOptions& o, const
     std::size_t local = mine;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
-      steps.dt[i] = particle_time_step(s, i, o, eos, &steps.limit[i]);
+      steps.dt[i] = particle_time_step(s, i, o, eos);
       if (i < mine && (local == mine || finer(i, local))) local = i;
     }
 #pragma omp critical(sph_finest_particle_step)
     if (local != mine && (finest == mine || finer(local, finest))) finest = local;
   }
   steps.finest = finest;
+  if (finest < mine) particle_time_step(s, finest, o, eos, &steps.finest_limit);
 }
 
 namespace {
@@ -132,7 +132,7 @@ BinChoice assign_time_bins(ParticleStore& s, const ParticleSteps& steps, const N
   // The finest step over the processes, and what set it (the first process's that has it).
   std::vector<std::uint64_t> finest;  // each process's: the step's bits, its limit
   if (steps.finest < mine)
-    finest = {std::bit_cast<std::uint64_t>(steps.dt[steps.finest]), static_cast<std::uint64_t>(steps.limit[steps.finest])};
+    finest = {std::bit_cast<std::uint64_t>(steps.dt[steps.finest]), static_cast<std::uint64_t>(steps.finest_limit)};
   finest = own.every(finest);
   if (finest.empty()) return {std::min(max_dt, std::numeric_limits<double>::max()), 0, TimeStepLimit::output};
   std::size_t first = 0;

@@ -31,12 +31,12 @@ struct TimeBinOptions {
 // One particle's own step from the limits of time_step.hpp, and which limit set it.
 double particle_time_step(const ParticleStore& store, std::size_t i, const TimeStepOptions& options,
                           const TaitEquationOfState& eos, TimeStepLimit* limit = nullptr);
-// Each particle's own step, which limit set it, and the first of the own particles (the first
-// `own` of the store) with the smallest step (`own` when there are none).
+// Each particle's own step, the first of the own particles (the first `own` of the store) with
+// the smallest step (`own` when there are none), and which limit set that one's.
 struct ParticleSteps {
   std::vector<double> dt;
-  std::vector<TimeStepLimit> limit;
   std::size_t finest = 0;
+  TimeStepLimit finest_limit = TimeStepLimit::acoustic;
 };
 void particle_time_steps(const ParticleStore& store, const TimeStepOptions& options, const TaitEquationOfState& eos,
                          ParticleSteps& steps, std::size_t own = std::numeric_limits<std::size_t>::max());
