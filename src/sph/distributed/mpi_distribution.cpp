@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/neighbours/neighbour_search.hpp"
 #include "sph/particles/particle_transfer.hpp"
 #include "sph/particles/spatial_sort.hpp"
 #include "sph/time/time_step.hpp"
@@ -226,8 +227,8 @@ bool MpiDistribution::halo_expired(const ParticleStore& local, bool changed) {
   double moved2 = 0.0;
   for (std::size_t i = 0; i < owned_; ++i) {
     double dx = local.x[i] - chosen_x_[i], dy = local.y[i] - chosen_y_[i];
-    if (lx > 0.0) dx -= lx * std::round(dx / lx);
-    if (ly > 0.0) dy -= ly * std::round(dy / ly);
+    if (lx > 0.0) dx = minimum_image(dx, lx);
+    if (ly > 0.0) dy = minimum_image(dy, ly);
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
   double reach[3] = {std::sqrt(moved2), max_h(local, owned_), changed ? 1.0 : 0.0};
