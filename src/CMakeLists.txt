@@ -17,6 +17,7 @@ add_library(sph2d
   sph/time/time_step.cpp
   sph/time/time_bins.cpp
   sph/time/binned_leapfrog.cpp
+  sph/time/binned_verlet.cpp
   sph/physics/smoothing_length.cpp
   sph/refinement/refinement.cpp
   sph/refinement/split_error.cpp

@@ -197,8 +197,9 @@ TEST(OpenBoundaries, ChannelRunsOnWhatItsInletFeedsIt) {
 
 // The channel's openings with every stability method, the other integrator, the other wall model,
 // summation density, splitting (a zone beside the outlet with merging, and near the outlet's
-// zone, where daughters cross into it) and time bins over that refinement: each runs stable, what
-// entered is the inflow's integral to within a column, and the mass balances to round-off.
+// zone, where daughters cross into it) and time bins over that refinement, under either
+// integrator: each runs stable, what entered is the inflow's integral to within a column, and the
+// mass balances to round-off.
 class ChannelWith : public ::testing::TestWithParam<std::vector<std::string>> {};
 
 TEST_P(ChannelWith, OpeningsKeepTheirBalance) {
@@ -233,7 +234,9 @@ INSTANTIATE_TEST_SUITE_P(
                       std::vector<std::string>{"refinement.zones=[{rectangle: [0.03, 0, 0.045, 0.01]}]", "refinement.merge=on"},
                       std::vector<std::string>{"refinement.near=[{opening: outlet, distance: 0.002}]"},
                       std::vector<std::string>{"time_bins=on", "integrator=leapfrog",
-                                               "refinement.near=[{opening: outlet, distance: 0.002}]", "refinement.transition=4"}));
+                                               "refinement.near=[{opening: outlet, distance: 0.002}]", "refinement.transition=4"},
+                      std::vector<std::string>{"time_bins=on", "refinement.near=[{opening: outlet, distance: 0.002}]",
+                                               "refinement.transition=4"}));
 
 }  // namespace
 }  // namespace sph

@@ -216,9 +216,11 @@ TEST(Distributed, RefinementIsTheSerialRunToRoundOff) {
 // Time bins over a refined zone (h halves, and so do the steps): the coarse steps are agreed over
 // the processes, each sweep of the neighbour rule reads the halo's bins from their owners, and
 // between sub-steps the halo takes its owners' state; with shifting, whose lists a halo chosen
-// again mid-step must search anew.
+// again mid-step must search anew; under leapfrog and (shifted) Verlet.
 TEST(Distributed, TimeBinsAreTheSerialRunToRoundOff) {
-  for (const char* shifting : {"shifting=off", "shifting=on"}) {
+  for (const auto& [integrator, shifting] : {std::pair{"integrator=leapfrog", "shifting=off"},
+                                             std::pair{"integrator=leapfrog", "shifting=on"},
+                                             std::pair{"integrator=verlet", "shifting=on"}}) {
     std::size_t steps = 0, sub_steps = 0, evaluations = 0;
     const auto count = [&](const Solver& serial) {
       steps = serial.steps();
@@ -227,7 +229,7 @@ TEST(Distributed, TimeBinsAreTheSerialRunToRoundOff) {
     };
     expect_round_off(serial_against_distributed(
         {dam_break(),
-         {"parameters.resolution=20", "integrator=leapfrog", "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+         {"parameters.resolution=20", integrator, "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
           "refinement.transition=4", shifting},
          150},
         {}, count));
@@ -241,15 +243,17 @@ TEST(Distributed, TimeBinsAreTheSerialRunToRoundOff) {
 // numbered anew mid-step, the particles starting a step are listed again for the shift, and the
 // refinement's criteria read lists searched at the coarse step's end.
 TEST(Distributed, TimeBinsWithAHaloChosenAgainBetweenSubStepsAreTheSerialRunToRoundOff) {
-  Case c{dam_break(),
-         {"parameters.resolution=20", "integrator=leapfrog", "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
-          "refinement.transition=4", "shifting=on"},
-         60};
-  c.margin_used = 0.0005;
-  std::size_t chosen = 0;
-  expect_round_off(serial_against_distributed(c, [&](MpiDistribution& d) { chosen = d.halos_chosen_between_sub_steps(); }));
-  if (processes() > 1) {
-    EXPECT_GT(chosen, 30u) << "the halo was seldom chosen between sub-steps: the test shows little of it";
+  for (const char* integrator : {"integrator=leapfrog", "integrator=verlet"}) {
+    Case c{dam_break(),
+           {"parameters.resolution=20", integrator, "time_bins=on", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+            "refinement.transition=4", "shifting=on"},
+           60};
+    c.margin_used = 0.0005;
+    std::size_t chosen = 0;
+    expect_round_off(serial_against_distributed(c, [&](MpiDistribution& d) { chosen = d.halos_chosen_between_sub_steps(); }));
+    if (processes() > 1) {
+      EXPECT_GT(chosen, 30u) << integrator << ": the halo was seldom chosen between sub-steps: the test shows little of it";
+    }
   }
 }
 

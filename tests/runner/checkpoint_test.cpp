@@ -153,6 +153,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"time_bins", "dam_break",
              {"resolution=10", "end_time=0.06", "output_interval=0.01", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
               "refinement.transition=4", "integrator=leapfrog", "time_bins=on"},
+             0.025, 0.045, "time_bins.sub_steps"},
+        // Verlet in bins, shifted: the densities each step starts from (rho_start).
+        Case{"verlet_time_bins", "dam_break",
+             {"resolution=10", "end_time=0.06", "output_interval=0.01", "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]",
+              "refinement.transition=4", "integrator=verlet", "time_bins=on", "shifting=on"},
              0.025, 0.045, "time_bins.sub_steps"}),
     [](const ::testing::TestParamInfo<Case>& test) { return test.param.name; });
 

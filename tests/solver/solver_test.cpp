@@ -97,15 +97,25 @@ TEST(Solver, ConservesMassAndMomentumToRoundOff) {
   EXPECT_NEAR(after.py, before.py, 1e-12 * momentum_scale);
 }
 
-// The same blob with its left half refined, under leapfrog, without and with time bins. Without
-// them every pair's two forces are evaluated together and momentum is conserved to round-off; with
-// them a pair across two bins is evaluated at the two particles' own times, and momentum drifts.
-// The drift is printed (docs/reports/refinement.md#local-time-stepping) and held below 1 % of the
-// momentum scale.
-TEST(Solver, TimeBinsConserveMassAndDriftInMomentum) {
+// The time-bins tests run each integrator in bins (binned_leapfrog.cpp, binned_verlet.cpp).
+class TimeBinsSolverTest : public ::testing::TestWithParam<IntegratorKind> {
+ protected:
+  std::string integrator() const { return "integrator=" + std::string(to_string(GetParam())); }
+};
+
+INSTANTIATE_TEST_SUITE_P(BothSchemes, TimeBinsSolverTest,
+                         ::testing::Values(IntegratorKind::leapfrog, IntegratorKind::verlet),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+// The same blob with its left half refined, without and with time bins. Without them every pair's
+// two forces are evaluated together and momentum is conserved to round-off; with them a pair
+// across two bins is evaluated at the two particles' own times, and momentum drifts. The drift is
+// printed (docs/reports/refinement.md#local-time-stepping) and held below 1 % of the momentum
+// scale.
+TEST_P(TimeBinsSolverTest, TimeBinsConserveMassAndDriftInMomentum) {
   double drift[2] = {0.0, 0.0};
   for (const bool bins : {false, true}) {
-    std::vector<std::string> sets = {"integrator=leapfrog", "refinement.zones=[{rectangle: [0, 0, 0.15, 0.2]}]",
+    std::vector<std::string> sets = {integrator(), "refinement.zones=[{rectangle: [0, 0, 0.15, 0.2]}]",
                                      "refinement.transition=4"};
     if (bins) sets.push_back("time_bins=on");
     BuiltScene built = random_blob(sets);
@@ -121,7 +131,8 @@ TEST(Solver, TimeBinsConserveMassAndDriftInMomentum) {
     }
     drift[bins] = std::hypot(after.px - before.px, after.py - before.py) / momentum_scale;
   }
-  std::printf("momentum drift over 300 steps / (mass x 0.5 m/s): %.2e without bins, %.2e with\n", drift[0], drift[1]);
+  std::printf("%s: momentum drift over 300 steps / (mass x 0.5 m/s): %.2e without bins, %.2e with\n",
+              std::string(to_string(GetParam())).c_str(), drift[0], drift[1]);
   EXPECT_LT(drift[0], 1e-12);
   EXPECT_LT(drift[1], 1e-2);
 }
@@ -190,18 +201,20 @@ std::vector<double> sound_wave_amplitudes(const std::vector<std::string>& sets, 
 // The wave crosses a boundary between time bins four times in two periods: with the channel's
 // right half split and bins on, the split particles take two sub-steps to the others' one. The
 // refinement's edges move the amplitude by up to 1.5 % (the jump in resolution: without bins as
-// with them); the bins add at most 0.1 % of u0 to that (measured: 2.2e-4). Unrefined, the wave
+// with them); the bins add at most 0.1 % of u0 to that (measured: 2.2e-4 under leapfrog, 6.6e-4 under Verlet). Unrefined, the wave
 // keeps its amplitude within 0.2 % over the two periods.
-TEST(Solver, ASoundWaveCrossingTimeBinsKeepsItsAmplitude) {
+TEST_P(TimeBinsSolverTest, ASoundWaveCrossingTimeBinsKeepsItsAmplitude) {
   constexpr double u0 = 0.01;
   std::size_t steps = 0, sub_steps = 0;
-  for (const double a : sound_wave_amplitudes({}, steps, sub_steps)) EXPECT_NEAR(a, u0, 2e-3 * u0);
-  const std::vector<double> without = sound_wave_amplitudes(right_half_split, steps, sub_steps);
-  const std::vector<double> with = sound_wave_amplitudes(with_bins(right_half_split), steps, sub_steps);
+  std::vector<std::string> split = right_half_split;
+  split.push_back(integrator());
+  for (const double a : sound_wave_amplitudes({integrator()}, steps, sub_steps)) EXPECT_NEAR(a, u0, 2e-3 * u0);
+  const std::vector<double> without = sound_wave_amplitudes(split, steps, sub_steps);
+  const std::vector<double> with = sound_wave_amplitudes(with_bins(split), steps, sub_steps);
   EXPECT_GE(sub_steps, 2 * steps - steps / 10) << "the split half did not take two sub-steps a coarse step";
   for (std::size_t k = 0; k < with.size(); ++k) {
-    std::printf("t = %.3f s: amplitude / u0 %.6f without bins, %.6f with\n", 0.025 * double(k + 1), without[k] / u0,
-                with[k] / u0);
+    std::printf("%s, t = %.3f s: amplitude / u0 %.6f without bins, %.6f with\n", std::string(to_string(GetParam())).c_str(),
+                0.025 * double(k + 1), without[k] / u0, with[k] / u0);
     EXPECT_NEAR(with[k], without[k], 1e-3 * u0) << "at t = " << 0.025 * double(k + 1) << " s";
   }
 }
@@ -225,10 +238,13 @@ double peak_speed_at_rest(std::vector<std::string> sets) {
 // (two bins), the jump in resolution drives a current (1.5e-3 c0: the zone edge of
 // docs/reports/refinement.md), and the bins leave it as it is without them (measured: the same
 // peak to 5 digits).
-TEST(Solver, ALatticeAtRestInTwoTimeBinsMovesNoMoreThanWithout) {
-  EXPECT_LT(peak_speed_at_rest({"time_bins=on"}), 1e-12);
-  const double without = peak_speed_at_rest(right_half_split), with = peak_speed_at_rest(with_bins(right_half_split));
-  std::printf("peak speed at rest, split half: %.6e m/s without bins, %.6e with\n", without, with);
+TEST_P(TimeBinsSolverTest, ALatticeAtRestInTwoTimeBinsMovesNoMoreThanWithout) {
+  EXPECT_LT(peak_speed_at_rest({"time_bins=on", integrator()}), 1e-12);
+  std::vector<std::string> split = right_half_split;
+  split.push_back(integrator());
+  const double without = peak_speed_at_rest(split), with = peak_speed_at_rest(with_bins(split));
+  std::printf("%s: peak speed at rest, split half: %.6e m/s without bins, %.6e with\n",
+              std::string(to_string(GetParam())).c_str(), without, with);
   EXPECT_LT(with, 1.02 * without);
 }
 
@@ -300,11 +316,14 @@ TEST(Solver, SameRunOnOneAndTwoThreads) {
   };
   const std::vector<std::string> time_bins = {"time_bins=on", "integrator=leapfrog", "shifting=on",
                                               "refinement.zones=[{rectangle: [0, 0, 0.6, 0.146]}]", "refinement.transition=4"};
-  for (const auto& sets : {std::vector<std::string>{"viscosity=1e-3", "artificial_viscosity=0.01"}, every_method, time_bins}) {
+  std::vector<std::string> verlet_bins = time_bins;
+  verlet_bins[1] = "integrator=verlet";
+  for (const auto& sets :
+       {std::vector<std::string>{"viscosity=1e-3", "artificial_viscosity=0.01"}, every_method, time_bins, verlet_bins}) {
     const ParticleStore one = run(1, sets), two = run(2, sets);
     EXPECT_TRUE(one.x == two.x && one.y == two.y && one.vx == two.vx && one.vy == two.vy && one.rho == two.rho &&
                 one.h == two.h)
-        << sets.front();
+        << sets.front() << " " << sets[1];
   }
   omp_set_num_threads(omp_get_num_procs());
 }

@@ -2,7 +2,7 @@
 // services (`rates` for the density groups, `forces` for the forces): a harmonic oscillator
 // a = -omega^2 x (x(0) = 1, v(0) = 0, x(t) = cos(omega t)), and a sound wave's pair of density and
 // velocity, drho/dt = -omega v, dv/dt = omega (rho - rho0). And the lists of stages themselves,
-// and leapfrog in time bins on oscillators of different frequencies, coupled and not.
+// and both schemes in time bins on oscillators of different frequencies, coupled and not.
 #include "sph/time/scheme.hpp"
 
 #include <gtest/gtest.h>
@@ -260,20 +260,28 @@ TEST(Scheme, IntervalStagesRunEveryNthStep) {
   EXPECT_EQ(services.filtered, (std::vector<std::size_t>{0, 3, 6}));
 }
 
-// Local time stepping (binned_leapfrog.cpp) on oscillators a_i = -omega_i^2 x_i + kappa sum_j
-// (x_j - x_i), each particle in a bin set by hand: only the particles the last search listed are
-// evaluated, as the solver's passes do.
+// Local time stepping (binned_leapfrog.cpp, binned_verlet.cpp) on oscillators a_i = -omega_i^2 x_i
+// + kappa sum_j (x_j - x_i), each particle in a bin set by hand: only the particles the last search
+// listed are evaluated, as the solver's passes do.
+SchemeOptions with_bins() {
+  SchemeOptions options;
+  options.time_bins = true;
+  return options;
+}
+
 struct BinnedOscillators {
   ParticleStore store;
-  Scheme scheme{IntegratorKind::leapfrog, {}};
+  Scheme scheme;
   std::vector<double> omega;
   double kappa;
   Services services;
   std::vector<int> evaluations;  // of each particle's forces
   std::size_t steps = 0;
   double t = 0.0;
-  BinnedOscillators(std::vector<double> frequencies, std::vector<std::uint8_t> bins, double coupling)
-      : omega(std::move(frequencies)), kappa(coupling), services([this] { rates(); }, [this] { forces(); }) {
+  BinnedOscillators(std::vector<double> frequencies, std::vector<std::uint8_t> bins, double coupling,
+                    IntegratorKind kind = IntegratorKind::leapfrog)
+      : scheme(kind, with_bins()), omega(std::move(frequencies)), kappa(coupling),
+        services([this] { rates(); }, [this] { forces(); }) {
     for (std::size_t i = 0; i < omega.size(); ++i) store.add(Particle{1.0 / (1.0 + double(i)), 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0});
     scheme.enable_fields(store);
     store.enable(OptionalField::time_bin);
@@ -322,12 +330,37 @@ TEST(TimeBins, OneBinIsTheLeapfrog) {
   }
 }
 
+// Binned Verlet with every particle in bin 1 of a coarse step dt is Verlet at dt / 2, bit for bit:
+// its events are the fine steps' midpoints and ends, each particle evaluated at each midpoint.
+TEST(TimeBins, VerletWithEveryParticleInTheFinerBinIsVerletAtTheFineStep) {
+  BinnedOscillators binned({1.0, 3.0}, {1, 1}, 0.5, IntegratorKind::verlet);
+  BinnedOscillators plain({1.0, 3.0}, {0, 0}, 0.5, IntegratorKind::verlet);
+  binned.evaluations.assign(2, 0);
+  for (int k = 0; k < 300; ++k) {
+    binned.step(0.01);
+    for (int half = 0; half < 2; ++half) {
+      plain.scheme.step(plain.store, plain.t, 0.005, plain.steps++, plain.services);
+      plain.t += 0.005;
+    }
+  }
+  EXPECT_EQ(binned.evaluations, (std::vector<int>{600, 600}));
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(binned.store.x[i], plain.store.x[i]);
+    EXPECT_EQ(binned.store.vx[i], plain.store.vx[i]);
+  }
+}
+
+class TimeBinsTest : public ::testing::TestWithParam<IntegratorKind> {};
+
+INSTANTIATE_TEST_SUITE_P(BothSchemes, TimeBinsTest, ::testing::Values(IntegratorKind::leapfrog, IntegratorKind::verlet),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
 // Two independent oscillators, omega = 1 in bin 0 and omega = 4 in bin 2 (a quarter of the coarse
 // step, the same omega tau): each converges at second order (observed 2 +- 0.1) to cos(omega t).
-TEST(TimeBins, EachBinConvergesAtSecondOrder) {
+TEST_P(TimeBinsTest, EachBinConvergesAtSecondOrder) {
   std::array<std::array<double, 2>, 3> error{};
   for (int r = 0; r < 3; ++r) {
-    BinnedOscillators o({1.0, 4.0}, {0, 2}, 0.0);
+    BinnedOscillators o({1.0, 4.0}, {0, 2}, 0.0, GetParam());
     o.run_to(3.0, 100 << r);
     for (std::size_t i = 0; i < 2; ++i) error[r][i] = std::abs(o.store.x[i] - std::cos(o.omega[i] * 3.0) / (1.0 + double(i)));
   }
@@ -338,14 +371,14 @@ TEST(TimeBins, EachBinConvergesAtSecondOrder) {
 }
 
 // Coupled across bins (omega 1 in bin 0, omega 3 in bin 1, kappa = 1): the slow particle's force
-// reads the fast one's drifted position, the fast one's the slow one's. Against plain leapfrog at
-// a step 200 times finer, both converge at second order (observed 2 +- 0.25).
-TEST(TimeBins, CoupledBinsConvergeAtSecondOrder) {
-  BinnedOscillators reference({1.0, 3.0}, {0, 0}, 1.0);
+// reads the fast one's drifted position, the fast one's the slow one's. Against the same scheme
+// unbinned at a step 200 times finer, both converge at second order (observed 2 +- 0.25).
+TEST_P(TimeBinsTest, CoupledBinsConvergeAtSecondOrder) {
+  BinnedOscillators reference({1.0, 3.0}, {0, 0}, 1.0, GetParam());
   reference.run_to(3.0, 60000);
   std::array<std::array<double, 2>, 3> binned{}, fine{};
   for (int r = 0; r < 3; ++r) {
-    BinnedOscillators b({1.0, 3.0}, {0, 1}, 1.0), f({1.0, 3.0}, {0, 0}, 1.0);
+    BinnedOscillators b({1.0, 3.0}, {0, 1}, 1.0, GetParam()), f({1.0, 3.0}, {0, 0}, 1.0, GetParam());
     b.run_to(3.0, 150 << r);
     f.run_to(3.0, 300 << r);
     for (std::size_t i = 0; i < 2; ++i) {
@@ -354,7 +387,8 @@ TEST(TimeBins, CoupledBinsConvergeAtSecondOrder) {
     }
   }
   for (std::size_t i = 0; i < 2; ++i) {
-    std::printf("particle %zu: binned %.3e %.3e %.3e, plain at the fine step %.3e %.3e %.3e\n", i, binned[0][i],
+    std::printf("%s, particle %zu: binned %.3e %.3e %.3e, unbinned at the fine step %.3e %.3e %.3e\n",
+                std::string(to_string(GetParam())).c_str(), i, binned[0][i],
                 binned[1][i], binned[2][i], fine[0][i], fine[1][i], fine[2][i]);
     EXPECT_NEAR(std::log2(binned[0][i] / binned[1][i]), 2.0, 0.25) << "particle " << i;
     EXPECT_NEAR(std::log2(binned[1][i] / binned[2][i]), 2.0, 0.25) << "particle " << i;
@@ -362,11 +396,12 @@ TEST(TimeBins, CoupledBinsConvergeAtSecondOrder) {
 }
 
 // A particle whose own limit falls below its bin's step moves into a finer bin as soon as its step
-// ends: in bin 1 of a coarse step of four sub-steps it is evaluated at sub-steps 2 and 4; asking
-// for a quarter of the coarse step after its first, at 2, 3 and 4, and it ends in bin 2.
-TEST(TimeBins, AParticleThatNeedsAShorterStepIsWokenIntoAFinerBin) {
+// ends: in bin 1 of a coarse step of four sub-steps it is evaluated twice (leapfrog: at the ends of
+// sub-steps 2 and 4; Verlet: in the middle of its two steps); asking for a quarter of the coarse
+// step after its first, three times (its first step, then two quarters), and it ends in bin 2.
+TEST_P(TimeBinsTest, AParticleThatNeedsAShorterStepIsWokenIntoAFinerBin) {
   for (const bool limited : {false, true}) {
-    BinnedOscillators o({1.0, 1.0, 1.0}, {0, 1, 2}, 0.0);
+    BinnedOscillators o({1.0, 1.0, 1.0}, {0, 1, 2}, 0.0, GetParam());
     if (limited) o.services.own = [](std::size_t i) { return i == 1 ? 0.1 / 4 : 1.0; };
     o.evaluations.assign(3, 0);
     o.step(0.1);

@@ -43,6 +43,7 @@ enum class OptionalField : std::uint8_t {
   shift,          // shift_x, shift_y: this step's particle-shifting displacement
   viscous_velocity,  // viscous_vx, viscous_vy: the velocity the viscous terms see (a wall's ghost velocity, boundary/walls.hpp)
   time_bin,       // bin, dt_previous: local time stepping's bin (a step of dt / 2^bin) and the particle's last step
+  step_start,     // rho_start, h_start: the density and h at the start of the particle's own step (binned Verlet's midpoint update)
   count
 };
 
@@ -82,6 +83,7 @@ class ParticleStore {
   std::vector<double> viscous_vx, viscous_vy;
   std::vector<std::uint8_t> bin;
   std::vector<double> dt_previous;
+  std::vector<double> rho_start, h_start;
 
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }
@@ -170,6 +172,10 @@ class ParticleStore {
     if (s.enabled(OptionalField::time_bin)) {
       f(std::string_view("time_bin"), s.bin);
       f(std::string_view("dt_previous"), s.dt_previous);
+    }
+    if (s.enabled(OptionalField::step_start)) {
+      f(std::string_view("rho_start"), s.rho_start);
+      f(std::string_view("h_start"), s.h_start);
     }
   }
 

@@ -972,14 +972,11 @@ void check_fixed_time_step(const SceneSection& top, const Scene& scene) {
   top.fail("dt", text);
 }
 
-// What time bins step (time/binned_leapfrog.cpp): the leapfrog, an integrated density, an h that
-// no pass sets from the state of every particle.
+// What time bins step (time/binned_leapfrog.cpp, binned_verlet.cpp): an integrated density, an h
+// that no pass sets from the state of every particle.
 void check_time_bins(const SceneSection& top, const Scene& scene) {
   const SolverOptions& o = scene.solver;
   if (!o.time_bins) return;
-  if (o.integrator != IntegratorKind::leapfrog)
-    top.fail("time_bins", "step the leapfrog (19) only: position Verlet evaluates each particle at its own step's "
-                          "midpoint, where its neighbours in other bins are not (integrator: leapfrog)");
   if (o.density != DensityForm::continuity)
     top.fail("time_bins", "need density: continuity (a summation (18) would mix densities of different times)");
   const SmoothingLengthForm h = o.smoothing_length.form;

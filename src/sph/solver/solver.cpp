@@ -186,6 +186,7 @@ SchemeOptions scheme_options(const SolverOptions& o) {
   s.pilot_density = h == SmoothingLengthForm::akde;
   s.density_filter_interval = o.shepard_interval;
   s.shifting = o.shifting.has_value();
+  s.time_bins = o.time_bins.has_value();
   return s;
 }
 
@@ -279,10 +280,6 @@ Solver::Solver(ParticleStore& store, SolverOptions options, io::Archive* resumed
   scheme_.enable_fields(store_);
   if (options_.time_bins) {
     const SchemeOptions scheme = scheme_options(options_);
-    if (options_.integrator != IntegratorKind::leapfrog)
-      throw std::invalid_argument("time_bins step the leapfrog (19) only: position Verlet evaluates every particle at "
-                                  "its own step's midpoint, where its neighbours in other bins are not (use "
-                                  "integrator: leapfrog)");
     if (!scheme.continuity)
       throw std::invalid_argument("time_bins need density: continuity (a summation (18) would mix particles' densities "
                                   "of different times)");
@@ -399,13 +396,24 @@ void Solver::refuse_summation_on_a_free_surface(const K& kernel) const {
 
 std::vector<std::string> Solver::stage_names() const {
   std::vector<std::string> names;
-  if (options_.time_bins) {  // binned_leapfrog.cpp
+  if (options_.time_bins && options_.integrator == IntegratorKind::leapfrog) {  // binned_leapfrog.cpp
     names = {"each sub-step: leapfrog_kick (the particles starting a step)", "leapfrog_drift 1/2^depth"};
     if (options_.shifting) names.emplace_back("shift (the particles starting a step)");
     names.insert(names.end(), {"leapfrog_predict (all)", "search (the particles ending a step)", "evaluate density",
                                "evaluate forces", "at the coarse step's end: change_particles, search (all)"});
     if (options_.shepard_interval > 0)
       names.push_back("evaluate density_filter every " + std::to_string(options_.shepard_interval) + " steps");
+    return names;
+  }
+  if (options_.time_bins) {  // binned_verlet.cpp
+    names = {"each half sub-step: drift 1/2^(depth+1), drift_density 1/2^(depth+1) (all)",
+             "search (the particles at their step's midpoint)", "evaluate density", "drift_density to the midpoint",
+             "evaluate forces", "kick", "evaluate density_rate"};
+    if (options_.shifting) names.emplace_back("shift (the particles at their step's midpoint)");
+    names.emplace_back("at the coarse step's end: change_particles, search (all)");
+    if (options_.shepard_interval > 0)
+      names.push_back("evaluate density_filter every " + std::to_string(options_.shepard_interval) + " steps");
+    names.emplace_back("one bin: the Verlet step");
     return names;
   }
   for (const Stage& stage : scheme_.stages()) names.push_back(stage_name(stage));

@@ -133,7 +133,7 @@ struct SolverOptions {
   std::optional<RefinementOptions> refinement;  // particle splitting (and merging)
   double gravity_x = 0.0, gravity_y = -9.81;
   TimeStepOptions time_step;
-  std::optional<TimeBinOptions> time_bins;  // local time stepping (leapfrog, continuity, h fixed or by (26))
+  std::optional<TimeBinOptions> time_bins;  // local time stepping (continuity, h fixed or by (26))
   int sort_interval = 20;  // steps between re-sorts of the store into cell order (0: never)
   // The candidates' cutoff beyond the pairs' (skinned_lists.hpp), a fraction of it; 0: a search
   // every step.

@@ -21,31 +21,26 @@
 
 #include <array>
 #include <cmath>
-#include <stdexcept>
 
 #include "sph/particles/parallel.hpp"
 
 namespace sph {
 
-void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std::size_t step, StepServices& services,
-                          StepProfile& profile) {
+void Scheme::leapfrog_in_bins(ParticleStore& s, double t, const BinChoice& bins, std::size_t step, StepServices& services,
+                              StepProfile& profile) {
   using detail::floored_density;
   using detail::moves;
   using detail::smoothing_length_rate;
   using detail::start_half_steps;
-  if (kind_ != IntegratorKind::leapfrog) throw std::logic_error("time bins step the leapfrog only");
   const bool density = options_.continuity, smoothing_length = options_.integrate_smoothing_length;
   const double floor = options_.wall_density_floor;
   const std::size_t sub_steps = std::size_t{1} << bins.depth;
   const double delta = std::ldexp(bins.dt, -bins.depth);
   const auto integrate = [&](auto&& f) { profile.time(StepProfile::integrate, f); };
   // A bin's step and its sub-steps less one (a power of two's mask), per bin rather than per particle.
-  std::array<double, most_time_bins> bin_step{};
+  const std::array<double, most_time_bins> bin_step = bin_steps(bins);
   std::array<std::size_t, most_time_bins> bin_mask{};
-  for (int k = 0; k <= bins.depth; ++k) {
-    bin_step[static_cast<std::size_t>(k)] = std::ldexp(bins.dt, -k);
-    bin_mask[static_cast<std::size_t>(k)] = (std::size_t{1} << (bins.depth - k)) - 1;
-  }
+  for (int k = 0; k <= bins.depth; ++k) bin_mask[static_cast<std::size_t>(k)] = (std::size_t{1} << (bins.depth - k)) - 1;
   integrate([&] {
     if (!started_) start_half_steps(s, smoothing_length);
     started_ = true;

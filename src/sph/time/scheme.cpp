@@ -172,6 +172,13 @@ void Scheme::enable_fields(ParticleStore& s) const {
   if (kind_ == IntegratorKind::leapfrog) s.enable(OptionalField::staggered);
   if (kind_ == IntegratorKind::leapfrog && options_.integrate_smoothing_length)
     s.enable(OptionalField::staggered_smoothing_length);
+  if (kind_ == IntegratorKind::verlet && options_.time_bins) s.enable(OptionalField::step_start);
+}
+
+void Scheme::step_in_bins(ParticleStore& s, double t, const BinChoice& bins, std::size_t step, StepServices& services,
+                          StepProfile& profile) {
+  if (kind_ == IntegratorKind::leapfrog) return leapfrog_in_bins(s, t, bins, step, services, profile);
+  verlet_in_bins(s, t, bins, step, services, profile);
 }
 
 void Scheme::persist(io::Archive& archive) {

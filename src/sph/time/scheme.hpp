@@ -96,6 +96,7 @@ struct SchemeOptions {
   bool pilot_density = false;               // AKDE: a pilot search and density before that
   int density_filter_interval = 0;          // Shepard reinitialisation every N steps (0: never)
   bool shifting = false;
+  bool time_bins = false;  // local time stepping (step_in_bins)
 };
 
 enum class IntegratorKind { leapfrog, verlet };
@@ -126,9 +127,9 @@ class Scheme {
     StepProfile ignored;
     run(stages_, store, t, dt, step, services, ignored);
   }
-  // One coarse step of local time stepping (leapfrog only): 2^bins.depth sub-steps, a particle in
-  // bin k kicked every 2^(depth - k) of them (time/binned_leapfrog.cpp). Needs the rates of every
-  // particle at t and the full lists, and leaves them so at t + bins.dt.
+  // One coarse step of local time stepping: 2^bins.depth sub-steps, a particle in bin k kicked
+  // every 2^(depth - k) of them (time/binned_leapfrog.cpp, time/binned_verlet.cpp). Needs every
+  // particle's rates at t and the full lists, and leaves the lists full at t + bins.dt.
   void step_in_bins(ParticleStore& store, double t, const BinChoice& bins, std::size_t step, StepServices& services,
                     StepProfile& profile);
   void evaluate_initial_state(ParticleStore& store, StepServices& services) {
@@ -144,6 +145,10 @@ class Scheme {
   // The stages that bring the neighbours up to date with the state: [AKDE's pilot], [new h], search.
   void append_search(std::vector<Stage>& stages) const;
   std::vector<Stage> leapfrog_stages() const;  // time/leapfrog.cpp
+  void leapfrog_in_bins(ParticleStore& store, double t, const BinChoice& bins, std::size_t step, StepServices& services,
+                        StepProfile& profile);  // time/binned_leapfrog.cpp
+  void verlet_in_bins(ParticleStore& store, double t, const BinChoice& bins, std::size_t step, StepServices& services,
+                      StepProfile& profile);  // time/binned_verlet.cpp
   // Time bins: the particles whose step ended move into a finer bin if their limit asks for it.
   void wake(ParticleStore& store, const BinChoice& bins, std::span<const std::uint8_t> ended, const StepServices& services);
   std::vector<Stage> verlet_stages() const;    // time/verlet.cpp
@@ -155,9 +160,10 @@ class Scheme {
   // half-step state has been started from the initial one.
   double previous_dt_ = 0.0;
   bool started_ = false;
-  // Local time stepping's sub-step scratch: each particle's step, and whether it ends one.
+  // Local time stepping's sub-step scratch: each particle's step, whether it ends one, and
+  // (binned Verlet) whether it is at its step's midpoint.
   std::vector<double> particle_step_;
-  std::vector<std::uint8_t> ending_;
+  std::vector<std::uint8_t> ending_, midpoint_;
 };
 
 }  // namespace sph

@@ -8,6 +8,8 @@
 // than its finest fluid neighbour. Bins are set at each coarse step, when every
 // particle is at the end of its step.
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -46,6 +48,13 @@ struct BinChoice {
   int depth = 0;    // its sub-steps: 2^depth
   TimeStepLimit limit = TimeStepLimit::acoustic;  // what set the finest particle's step (or output)
 };
+
+// Each bin's step, dt / 2^k for k = 0 .. depth (zero beyond).
+inline std::array<double, most_time_bins> bin_steps(const BinChoice& bins) {
+  std::array<double, most_time_bins> steps{};
+  for (int k = 0; k <= bins.depth; ++k) steps[static_cast<std::size_t>(k)] = std::ldexp(bins.dt, -k);
+  return steps;
+}
 
 // The work of a coarse step in bins, in units of one pair of a pair pass: a particle's evaluation
 // costs its pairs, and every sub-step costs every particle about sub_step_cost pairs besides (the
