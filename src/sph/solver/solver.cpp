@@ -487,18 +487,26 @@ void Solver::build_neighbours(NeighbourList& list, bool pilot, std::span<const s
   }
 }
 
-void Solver::search(bool pilot) {
+void Solver::sort_if_due(bool pilot) {
   // Re-sort the store into cell order, so that neighbours are near in memory and the pair loops
   // walk it forwards. The cell order, not a backend's own search order, keeps runs with
   // different backends bitwise identical.
-  if (!sorted_this_step_ && options_.sort_interval > 0 && steps_ % static_cast<std::size_t>(options_.sort_interval) == 0) {
-    profile_.time(StepProfile::sort, [&] {
-      const std::vector<double>& h = pilot ? store_.h0 : store_.h;
-      const double h_min = *std::min_element(h.begin(), h.end());  // the linked-cell search's cells
-      sort_by_cell(store_, support_ * h_min, sort_grid_);
-    });
-    sorted_this_step_ = true;
-  }
+  if (sorted_this_step_ || options_.sort_interval <= 0 || steps_ % static_cast<std::size_t>(options_.sort_interval) != 0) return;
+  profile_.time(StepProfile::sort, [&] {
+    const std::vector<double>& h = pilot ? store_.h0 : store_.h;
+    const double h_min = *std::min_element(h.begin(), h.end());  // the linked-cell search's cells
+    sort_by_cell(store_, support_ * h_min, sort_grid_);
+  });
+  sorted_this_step_ = true;
+}
+
+void Solver::list_neighbours() {
+  sort_if_due(false);
+  profile_.time(StepProfile::neighbours, [&] { build_neighbours(); });
+}
+
+void Solver::search(bool pilot) {
+  sort_if_due(pilot);
   profile_.time(StepProfile::neighbours, [&] { build_neighbours(pilot); });
   if (pilot) return;
   profile_.time(StepProfile::pair_state, [&] { pairs_->capture(store_, neighbours_, pair_columns_); });
@@ -535,9 +543,10 @@ void Solver::shift_each(std::span<const double> steps) {
 void Solver::change_particles() {
   bool changed = false;
   if (refinement_) {
-    // Time bins: the criteria read the particles where they are, not where the coarse step's
-    // search found them (over processes, a halo chosen mid-step has renumbered those lists).
-    if (options_.time_bins) build_neighbours();
+    // Binned leapfrog: the criteria read the particles where they are, not where the coarse
+    // step's search found them (over processes, a halo chosen mid-step has renumbered those
+    // lists). Binned Verlet has just listed them (list_neighbours).
+    if (options_.time_bins && options_.integrator == IntegratorKind::leapfrog) build_neighbours();
     const std::size_t before = store_.size();
     const std::size_t split = refinement_->split(store_, neighbours_, options_.own);
     const std::size_t merged = refinement_->merge(store_, neighbours_, options_.own);

@@ -258,6 +258,8 @@ class Solver final : private StepServices {
   template <class K>
   void assemble(const K& kernel);
   void build_neighbours(bool pilot = false);
+  // Sorts the store into cell order at a step's first full search, every sort_interval steps.
+  void sort_if_due(bool pilot);
   // The lists of the `listed` particles (empty: every particle's), kept with the skin if there is
   // one; the last form searches with this support.
   void build_neighbours(NeighbourList& list, bool pilot, std::span<const std::uint8_t> listed);
@@ -276,6 +278,7 @@ class Solver final : private StepServices {
 
   // StepServices: what the scheme's stages ask of the solver.
   void search(bool pilot) override;
+  void list_neighbours() override;
   void search_listed(std::span<const std::uint8_t> listed) override;
   void evaluate(PassGroup group) override;
   void move_boundaries(double t0, double t1) override;

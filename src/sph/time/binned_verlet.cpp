@@ -16,10 +16,12 @@
 //   is shifted over tau with the midpoint's pairs. (36) shifts with the same pairs after its second
 //   drift: the same displacement, applied half a step earlier, which spares a search of every
 //   step's end.
-// At the coarse step's last event every step ends: the search is of all (the next step's bins read
-// it), then the change of the particle set and the density filter. Each particle steps (36); what
-// it reads of a neighbour between that one's evaluations is its exact position and velocity, and
-// its density predicted at first order in the neighbour's step. One bin is the Verlet step itself.
+// At the coarse step's last event every step ends: the particles are listed (the next step's bins
+// and splitting's criteria read the lists), then the particle set changes and the density filter
+// runs. A bin that holds no particle is not searched at its midpoints. Each particle steps (36);
+// what it reads of a neighbour between that one's evaluations is its exact position and velocity,
+// and its density extrapolated linearly from its last rate. One bin is the Verlet step itself.
+#include <algorithm>
 #include <bit>
 
 #include "sph/particles/parallel.hpp"
@@ -72,11 +74,13 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
       });
     });
     if (last) {
+      services.list_neighbours();
       profile.time(StepProfile::change_particles, [&] { services.change_particles(); });
-      services.search(false);
       const int filter = options_.density_filter_interval;
-      if (filter > 0 && (step + 1) % static_cast<std::size_t>(filter) == 0)
+      if (filter > 0 && (step + 1) % static_cast<std::size_t>(filter) == 0) {
+        services.search(false);
         profile.time(StepProfile::density_filter, [&] { services.evaluate(PassGroup::density_filter); });
+      }
       return;
     }
     profile.time(StepProfile::time_step, [&] { wake(s, bins, ending_, services); });
@@ -89,6 +93,7 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
         if (smoothing_length) s.h[i] = s.h_start[i];
       });
     });
+    if (std::none_of(midpoint_.begin(), midpoint_.end(), [](std::uint8_t m) { return m != 0; })) continue;  // an empty bin
     services.search_listed(midpoint_);
     profile.time(StepProfile::density, [&] { services.evaluate(PassGroup::density); });
     integrate([&] {

@@ -68,6 +68,9 @@ class StepServices {
  public:
   virtual ~StepServices() = default;
   virtual void search(bool pilot) = 0;
+  // The full lists alone, for what reads them after the step (time bins' neighbour rule,
+  // splitting's criteria, the diagnostics) but evaluates nothing on them.
+  virtual void list_neighbours() { search(false); }
   // Local time stepping: the lists of the listed particles alone (nonzero entries), which the
   // next evaluations and shift then run over.
   virtual void search_listed(std::span<const std::uint8_t> listed) = 0;
