@@ -1,23 +1,24 @@
 #!/usr/bin/env bash
 # Local time stepping against the same runs without it, one run after another into out/time_bins/<name>
-# (2 threads; run nothing else meanwhile): the default dam break under leapfrog, unrefined and with a
+# (2 threads; run nothing else meanwhile): the default dam break under leapfrog (or INTEGRATOR), unrefined and with a
 # zone over the floor and the bottom tenth (y < L/5: with the default band of 12 spacings, and with
 # one of 4, which reaches the fine h) and quarter (y < L/2) of the column, each with time_bins off
 # and on, to END (0.3 s, the Martin & Moyce table, unless given); then the hydrostatic tank (resolution 12, to 2 s)
 # with a floor zone whose band (4 spacings) reaches the fine h. Prints the cost of each and the front's
 # and height's difference between the binned run and the same run without bins.
-#   [BUILD=build] [OUT=out/time_bins] scripts/compare_time_bins.sh [END]
+#   [BUILD=build] [OUT=out/time_bins] [INTEGRATOR=leapfrog] scripts/compare_time_bins.sh [END]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sph="${BUILD:-build}/apps/sph/sph"
 out=${OUT:-out/time_bins}
 end=${1:-0.3}
+integrator=${INTEGRATOR:-leapfrog}
 mkdir -p "$out"
 run() {
   local name=$1
   shift
   echo "== $name"
-  "$sph" run "$@" --quiet --overwrite --out "$out/$name" --set vtk=off --set integrator=leapfrog >/dev/null || true
+  "$sph" run "$@" --quiet --overwrite --out "$out/$name" --set vtk=off --set integrator="$integrator" >/dev/null || true
 }
 for bins in off on; do
   run "unrefined_$bins" dam_break --set end_time="$end" --set time_bins=$bins
