@@ -201,7 +201,7 @@ std::vector<double> sound_wave_amplitudes(const std::vector<std::string>& sets, 
 // The wave crosses a boundary between time bins four times in two periods: with the channel's
 // right half split and bins on, the split particles take two sub-steps to the others' one. The
 // refinement's edges move the amplitude by up to 1.5 % (the jump in resolution: without bins as
-// with them); the bins add at most 0.1 % of u0 to that (measured: 2.2e-4 under leapfrog, 6.6e-4 under Verlet). Unrefined, the wave
+// with them); the bins add at most 0.1 % of u0 to that (measured: 2.2e-4 under leapfrog, 4.3e-5 under Verlet). Unrefined, the wave
 // keeps its amplitude within 0.2 % over the two periods.
 TEST_P(TimeBinsSolverTest, ASoundWaveCrossingTimeBinsKeepsItsAmplitude) {
   constexpr double u0 = 0.01;

@@ -15,12 +15,18 @@
 //   tau/2 Drho, the forces, the kick v += tau a, the density rate of the kicked velocity; then it
 //   is shifted over tau with the midpoint's pairs. (36) shifts with the same pairs after its second
 //   drift: the same displacement, applied half a step earlier, which spares a search of every
-//   step's end.
+//   step's end. (36) reads every particle's v^n and rho^n for the first density rate, v^n and
+//   rho^{n+1/2} for the forces, v^{n+1} for the second density rate: so the other bins' particles
+//   are read at the midpoint bin's step start, then (densities) at the event, then (velocities)
+//   at its step's end, each velocity from its step's value (a velocity changes only at a kick, so
+//   that value is of its step's start before its midpoint and of its end after) and its last
+//   acceleration, each density from its last rate. Read at the event, a neighbour's velocity
+//   would be off by up to half its step times its acceleration: first order.
 // At the coarse step's last event every step ends: the particles are listed (the next step's bins
 // and splitting's criteria read the lists), then the particle set changes and the density filter
-// runs. A bin that holds no particle is not searched at its midpoints. Each particle steps (36);
-// what it reads of a neighbour between that one's evaluations is its exact position and velocity,
-// and its density extrapolated linearly from its last rate. One bin is the Verlet step itself.
+// runs. A bin that holds no particle is not searched at its midpoints. Each particle steps (36),
+// reading its neighbours' exact positions and their velocities and densities extrapolated
+// linearly to the times (36) reads them at. One bin is the Verlet step itself.
 #include <algorithm>
 #include <bit>
 
@@ -67,10 +73,13 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
       particle_step_.resize(s.size());
       ending_.resize(s.size());
       midpoint_.resize(s.size());
+      anchor_.resize(s.size());
       parallel_for_particles(s.size(), [&](std::size_t i) {
         particle_step_[i] = bin_step[s.bin[i]];
         ending_[i] = s.bin[i] > midpoint;
         midpoint_[i] = s.bin[i] == midpoint;
+        const unsigned period = 2u << (bins.depth - s.bin[i]), into = e & (period - 1);  // events: its step's, and into it
+        anchor_[i] = (2 * into <= period ? -static_cast<double>(into) : static_cast<double>(period - into)) * interval;
       });
     });
     if (last) {
@@ -94,12 +103,40 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
       });
     });
     if (std::none_of(midpoint_.begin(), midpoint_.end(), [](std::uint8_t m) { return m != 0; })) continue;  // an empty bin
+    const double half = 0.5 * bin_step[static_cast<std::size_t>(bins.depth - std::countr_zero(e))];
+    // The others as the midpoint's passes read them, `ahead` of the event: a fluid particle's
+    // velocity from its step's value (that of its start before its midpoint, of its end after)
+    // and its acceleration, and (`densities`) every density from its rate.
+    const auto others_at = [&](double ahead, bool densities) {
+      parallel_for_particles(s.size(), [&](std::size_t i) {
+        if (midpoint_[i]) return;
+        if (densities) s.rho[i] = floored_density(s, i, held_[i][2] + ahead * s.drho_dt[i], floor);
+        if (!moves(s, i)) return;
+        s.vx[i] = held_[i][0] + (ahead - anchor_[i]) * s.ax[i];
+        s.vy[i] = held_[i][1] + (ahead - anchor_[i]) * s.ay[i];
+      });
+    };
+    const auto others_as_held = [&](bool densities) {
+      parallel_for_particles(s.size(), [&](std::size_t i) {
+        if (midpoint_[i]) return;
+        s.vx[i] = held_[i][0];
+        s.vy[i] = held_[i][1];
+        if (densities) s.rho[i] = held_[i][2];
+      });
+    };
+    integrate([&] {
+      held_.resize(s.size());
+      parallel_for_particles(s.size(), [&](std::size_t i) { held_[i] = {s.vx[i], s.vy[i], s.rho[i]}; });
+      others_at(-half, true);
+    });
     services.search_listed(midpoint_);
     profile.time(StepProfile::density, [&] { services.evaluate(PassGroup::density); });
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
-        if (!midpoint_[i]) return;
-        const double half = 0.5 * particle_step_[i];
+        if (!midpoint_[i]) {
+          s.rho[i] = held_[i][2];
+          return;
+        }
         if (smoothing_length) s.h[i] += half * smoothing_length_rate(s, i);
         s.rho[i] = floored_density(s, i, s.rho[i] + half * s.drho_dt[i], floor);
       });
@@ -108,11 +145,13 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
         if (!midpoint_[i] || !moves(s, i)) return;
-        s.vx[i] += particle_step_[i] * s.ax[i];
-        s.vy[i] += particle_step_[i] * s.ay[i];
+        s.vx[i] += 2.0 * half * s.ax[i];
+        s.vy[i] += 2.0 * half * s.ay[i];
       });
+      others_at(half, false);
     });
     profile.time(StepProfile::density_rate, [&] { services.evaluate(PassGroup::density_rate); });
+    integrate([&] { others_as_held(false); });
     if (options_.shifting) profile.time(StepProfile::shift, [&] { services.shift_each(particle_step_); });
   }
 }

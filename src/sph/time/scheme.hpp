@@ -12,6 +12,7 @@
 // what draws the fluid out. The solver moves walls with a prescribed motion and the outflow
 // layers over the same sub-interval as each drift.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -167,6 +168,11 @@ class Scheme {
   // (binned Verlet) whether it is at its step's midpoint.
   std::vector<double> particle_step_;
   std::vector<std::uint8_t> ending_, midpoint_;
+  // Binned Verlet: the time a particle's step velocity is of, against the event's (its step's
+  // start before its midpoint, its end after), and its velocity and density held while the
+  // midpoint's passes read the others at other times.
+  std::vector<double> anchor_;
+  std::vector<std::array<double, 3>> held_;
 };
 
 }  // namespace sph
