@@ -48,11 +48,17 @@ TEST(StillWater, ARefinedZoneKeepsTheTankAtRest) {
 // Time bins on a floor zone whose band (4 spacings) reaches the fine h, so that the fine particles
 // take half the coarse ones' step: the tank stays as still as the same run without bins, within
 // 1.1 times its peak speed, its largest pressure error and its mean pressure error over the second
-// second (the target is no worse; measured 1.09, 1.00 and 1.00 times at resolution 12). The error's
-// last sample swings between 0.024 and 0.029 from one output to the next: not compared.
-TEST(StillWater, TimeBinsKeepARefinedTankAtRest) {
+// second (the target is no worse; measured at resolution 12 1.09, 1.00 and 1.00 times under
+// leapfrog, 0.91, 0.99 and 1.07 under Verlet). The error's last sample swings between 0.024 and
+// 0.029 from one output to the next: not compared.
+class StillWaterInBins : public ::testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P(BothSchemes, StillWaterInBins, ::testing::Values("leapfrog", "verlet"),
+                         [](const auto& p) { return p.param; });
+
+TEST_P(StillWaterInBins, TimeBinsKeepARefinedTankAtRest) {
   const std::vector<std::string> zone = {"refinement.zones=[{rectangle: [0, 0, 0.2, 0.1]}]", "refinement.transition=4",
-                                         "integrator=leapfrog"};
+                                         "integrator=" + GetParam()};
   std::vector<std::string> binned = zone;
   binned.push_back("time_bins=on");
   const StillWater without = at_rest(zone);
