@@ -410,7 +410,7 @@ std::vector<std::string> Solver::stage_names() const {
              "search (the particles at their step's midpoint)", "evaluate density", "drift_density to the midpoint",
              "evaluate forces", "kick", "evaluate density_rate"};
     if (options_.shifting) names.emplace_back("shift (the particles at their step's midpoint)");
-    names.emplace_back("at the coarse step's end: change_particles, search (all)");
+    names.emplace_back("at the coarse step's end: list (all), change_particles");
     if (options_.shepard_interval > 0)
       names.push_back("evaluate density_filter every " + std::to_string(options_.shepard_interval) + " steps");
     names.emplace_back("one bin: the Verlet step");

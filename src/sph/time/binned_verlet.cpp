@@ -60,6 +60,7 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
     const bool last = e == events;
     // Over processes the halo takes its owners' state; every list below is searched anew.
     if (e > 1) services.refresh_halo();
+    const int midpoint = last ? -1 : bins.depth - std::countr_zero(e);  // the bin at its step's midpoint
     integrate([&] {
       parallel_for_particles(s.size(), [&](std::size_t i) {
         if (smoothing_length) s.h[i] += interval * smoothing_length_rate(s, i);
@@ -69,7 +70,6 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
         s.y[i] += interval * s.vy[i];
       });
       services.move_boundaries(t + (e - 1) * interval, t + e * interval);
-      const int midpoint = last ? -1 : bins.depth - std::countr_zero(e);
       particle_step_.resize(s.size());
       ending_.resize(s.size());
       midpoint_.resize(s.size());
@@ -103,7 +103,7 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
       });
     });
     if (std::none_of(midpoint_.begin(), midpoint_.end(), [](std::uint8_t m) { return m != 0; })) continue;  // an empty bin
-    const double half = 0.5 * bin_step[static_cast<std::size_t>(bins.depth - std::countr_zero(e))];
+    const double half = 0.5 * bin_step[static_cast<std::size_t>(midpoint)];
     // The others as the midpoint's passes read them, `ahead` of the event: a fluid particle's
     // velocity from its step's value (that of its start before its midpoint, of its end after)
     // and its acceleration, and (`densities`) every density from its rate.
@@ -114,14 +114,6 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
         if (!moves(s, i)) return;
         s.vx[i] = held_[i][0] + (ahead - anchor_[i]) * s.ax[i];
         s.vy[i] = held_[i][1] + (ahead - anchor_[i]) * s.ay[i];
-      });
-    };
-    const auto others_as_held = [&](bool densities) {
-      parallel_for_particles(s.size(), [&](std::size_t i) {
-        if (midpoint_[i]) return;
-        s.vx[i] = held_[i][0];
-        s.vy[i] = held_[i][1];
-        if (densities) s.rho[i] = held_[i][2];
       });
     };
     integrate([&] {
@@ -151,7 +143,13 @@ void Scheme::verlet_in_bins(ParticleStore& s, double t, const BinChoice& bins, s
       others_at(half, false);
     });
     profile.time(StepProfile::density_rate, [&] { services.evaluate(PassGroup::density_rate); });
-    integrate([&] { others_as_held(false); });
+    integrate([&] {
+      parallel_for_particles(s.size(), [&](std::size_t i) {
+        if (midpoint_[i]) return;
+        s.vx[i] = held_[i][0];
+        s.vy[i] = held_[i][1];
+      });
+    });
     if (options_.shifting) profile.time(StepProfile::shift, [&] { services.shift_each(particle_step_); });
   }
 }
