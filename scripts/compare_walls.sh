@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The wall models side by side (docs/reports/validation.md#walls), one run after another on one
-# thread into out/walls/<name> (a run whose summary.json exists is kept):
+# thread into out/walls/<name> (or OUT; a run whose summary.json exists is kept):
 #   - Poiseuille and Couette start-up at 20 and 40 particles across: dynamic or adami walls, the paper's
 #     stress (16) or Morris' laminar viscosity; the RMS error over the channel / the steady peak,
 #     and the centre velocity / the series', at t = 0.1, 0.5, 1 s;
@@ -8,11 +8,11 @@
 #     the pressure error, and the floor's load against the water's weight (mean over 0.5 - 2 s);
 #   - the default dam break to t = 1 s with each model: the front against Martin & Moyce, the
 #     stability measures, sensors on the far wall, wall time.
-#   BUILD=build scripts/compare_walls.sh
+#   [BUILD=build] [OUT=out/walls] scripts/compare_walls.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sph="${BUILD:-build}/apps/sph/sph"
-out=out/walls
+out=${OUT:-out/walls}
 mkdir -p "$out"
 run() {
   local name=$1 scene=$2

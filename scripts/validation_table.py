@@ -10,10 +10,14 @@
 #   source diag:NAME    path COLUMN@T: OUT/NAME/diagnostics.csv's column at the output time T
 #   source orders:NAME  path CONFIGURATION|ERROR|COLUMN of OUT/studies/NAME/observed_orders.csv
 #   source study:NAME   path RUN|COLUMN of OUT/studies/NAME/study.csv
+#   source md:FILE      path TITLE|ROW|COLUMN|K of a Markdown table a script printed into OUT/FILE:
+#                       the table whose header starts with the cell TITLE and has the cell
+#                       COLUMN; its row whose first cells are ROW (comma-separated); the K-th
+#                       number (from 0) in that row's COLUMN cell ("0.1340, 1.086", "6.38 at 2.15")
 #   path abs(PATH)      the size of the value (a signed error the report states the size of)
 #   tolerance  a number (absolute), N% (relative to the stated value), or "digits": half a unit of
 #              the stated value's last digit (a number that is bitwise reproducible)
-import csv, json, math, os, sys
+import csv, json, math, os, re, sys
 
 out = sys.argv[1] if len(sys.argv) > 1 else "out/validation"
 rows_file = os.path.join(os.path.dirname(os.path.abspath(__file__)), "validation_rows.tsv")
@@ -41,6 +45,26 @@ def from_table(file, keys, column):
     raise KeyError("no row " + ", ".join(f"{k} = {v}" for k, v in keys.items()))
 
 
+def cells(line):
+    return [c.strip() for c in line.strip().strip("|").split("|")]
+
+
+def from_markdown(file, title, row, column, k):
+    keys = [c.strip() for c in row.split(",")]
+    header = None
+    for line in open(file):
+        if not line.startswith("|"):
+            header = None
+            continue
+        c = cells(line)
+        if header is None:
+            header = c if c[0] == title and column in c else []
+        elif header and c[: len(keys)] == keys:
+            numbers = re.findall(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", c[header.index(column)])
+            return float(numbers[int(k)])
+    raise KeyError(f"no row {row} under '{column}' in a table '{title}' of {file}")
+
+
 def value_of(source, path):
     if path.startswith("abs(") and path.endswith(")"):
         return abs(value_of(source, path[4:-1]))
@@ -49,6 +73,8 @@ def value_of(source, path):
         return from_run(name, path)
     if kind == "diag":
         return from_diagnostics(name, path)
+    if kind == "md":
+        return from_markdown(os.path.join(out, name), *path.split("|"))
     study = os.path.join(out, "studies", name)
     if kind == "orders":
         configuration, error, column = path.split("|")
