@@ -7,7 +7,8 @@
 #   - the hydrostatic tank at 20 and 40 across to t = 2 s, with a sensor over the whole floor:
 #     the pressure error, and the floor's load against the water's weight (mean over 0.5 - 2 s);
 #   - the default dam break to t = 1 s with each model: the front against Martin & Moyce, the
-#     stability measures, sensors on the far wall, wall time.
+#     stability measures, sensors on the far wall, wall time; spray thrown over the walls is
+#     removed and counted (domain.escaped: remove_splashes), fluid through a wall stops the run.
 #   [BUILD=build] [OUT=out/walls] scripts/compare_walls.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -61,7 +62,8 @@ echo "|---|---|---|---|---|---|---|---|"
 for m in "dynamic stress" "adami stress" "adami morris"; do
   set -- $m
   name="dam_break_$1_$2"
-  run "$name" dam_break --set wall_model=$1 --set viscous_form=$2 --set "$sensors" --set output_interval=0.002
+  run "$name" dam_break --set wall_model=$1 --set viscous_form=$2 --set "$sensors" --set output_interval=0.002 \
+    --set domain.escaped=remove_splashes
   python3 - "$out/$name" "$1" "$2" <<'PY'
 import csv, json, math, sys
 folder, walls, form = sys.argv[1:]
@@ -73,6 +75,7 @@ L = float(re.search(r"^  L: ([0-9.eE+-]+)", open(folder + "/scene_as_run.yaml").
 g, rho = 9.81, 1000.0  # the column's height is 2L
 peak = max(rows, key=lambda r: float(r["sensor_0.1L"]))
 stop = "to t = %.3f s: %s" % (s["sim_time"], s["diagnosis"].split(": ", 2)[-1]) if s["status"] != "done" else "t = 1 s"
+stop += ", %d thrown over the walls" % s["removed_escaped"]
 print("| %s | %s | %.4f | %.4f (%.3f) | %.4f | %s | %.2f at %.2f | %.1f |" % (walls, form, v["front_vs_T"]["rms"],
       v["front_vs_T_best_delay"]["rms"], v["front_vs_T_best_delay"]["delay"], v["height_vs_tau"]["rms"], stop,
       float(peak["sensor_0.1L"]) / (rho * g * 2 * L), float(peak["t"]) * math.sqrt(g / L), s["wall_seconds"]))

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The validation suite (CTest label `validation`, not in the default test run): reruns what the
 # reports' numbers come from and checks each against its stated value and tolerance in one table.
-# About three and a half hours on 2 cores:
+# About three and three-quarter hours on 2 cores:
 #   - the paper's Fig. 3 study at 3200 fluid particles: cubic + leapfrog, Gaussian + leapfrog,
 #     Gaussian + Verlet, to t = 1 s;
 #   - the dam break at 1x, 4x and 16x the particles (3200, 12800, 51200) against Martin & Moyce, to
@@ -18,7 +18,9 @@
 #     Verlet, and scripts/compare_tank_time_bins.sh into OUT/time_bins, OUT/time_bins_verlet and
 #     OUT/tank_time_bins, on 2 threads; 35 minutes), and
 #   - the wall models' tables of validation.md (scripts/compare_walls.sh into OUT/walls, its
-#     tables into OUT/walls.md; one thread, 40 minutes).
+#     tables into OUT/walls.md; one thread, 40 minutes), and
+#   - the channel's twenty flow-through times (scripts/channel_long.sh into OUT/channel_long, its
+#     table OUT/channel_long/table.md; one thread, 11 minutes).
 # Then tabulates the runs (sph compare) into OUT/*.md, plots the dam breaks, and checks every row
 # of scripts/validation_rows.tsv (scripts/validation_table.py: OUT/validation_table.md, printed;
 # the exit status is 1 when a row is outside its tolerance or was not run).
@@ -81,5 +83,7 @@ done
 OUT="$out/walls" scripts/compare_walls.sh > "$out/walls.md" 2> "$out/walls.log" || echo "scripts/compare_walls.sh failed: $out/walls.log"
 INTEGRATOR=verlet OUT="$out/time_bins_verlet" scripts/compare_time_bins.sh > "$out/time_bins_verlet.log" 2>&1 ||
   echo "INTEGRATOR=verlet scripts/compare_time_bins.sh failed: $out/time_bins_verlet.log"
+OMP_NUM_THREADS=1 OUT="$out/channel_long" scripts/channel_long.sh > "$out/channel_long.log" 2>&1 ||
+  echo "scripts/channel_long.sh failed: $out/channel_long.log"
 echo "validation tables: $out/fig3.md, $out/dam_break_resolution.md, $out/dam_break_default_resolution.md, $out/benchmarks.md, $out/studies/*/"
 scripts/validation_table.py "$out"

@@ -549,5 +549,36 @@ TEST(Solver, FluidLeavingTheDomainStopsWithDiagnosis) {
   EXPECT_NE(diagnosis(5.0, 100.0).find("thrown over the walls"), std::string::npos);
 }
 
+// domain.escaped: remove takes out whatever left the box; remove_splashes only what went over the
+// walls' top (sideways above it), and through a wall the run still stops.
+TEST(Solver, EscapedFluidIsRemovedAsTheSceneSays) {
+  const auto after_a_step = [](const std::string& policy, double x, double y) {
+    Scene scene = parse_scene(hydrostatic_scene(0.05, "domain: {escaped: " + policy + "}\n"), "hydrostatic");
+    BuiltScene built = build_scene(scene);
+    ParticleStore& s = built.particles;
+    Solver solver(s, built.solver);
+    const std::size_t fluid = s.count(ParticleKind::fluid);
+    const double mass = s.m[0];
+    s.x[0] = x;
+    s.y[0] = y;
+    try {
+      solver.step();
+    } catch (const SimulationError& e) {
+      return std::string(e.what());
+    }
+    EXPECT_EQ(s.count(ParticleKind::fluid), fluid - solver.removed_escaped());
+    EXPECT_EQ(solver.escaped_mass(), static_cast<double>(solver.removed_escaped()) * mass);
+    return std::string("removed ") + std::to_string(solver.removed_escaped());
+  };
+  const double walls_top = 0.6 - 0.025;  // the highest wall particle: the tank's 1.5 H, open above, less dp / 2
+  EXPECT_EQ(after_a_step("remove", 5.0, 0.5), "removed 1");
+  EXPECT_EQ(after_a_step("remove", 5.0, 100.0), "removed 1");
+  EXPECT_EQ(after_a_step("remove_splashes", -1.0, walls_top + 0.01), "removed 1");
+  EXPECT_EQ(after_a_step("remove_splashes", 5.0, 100.0), "removed 1");
+  EXPECT_NE(after_a_step("remove_splashes", 5.0, walls_top - 0.01).find("escaped through a wall"), std::string::npos);
+  EXPECT_NE(after_a_step("remove_splashes", 0.1, -1.0).find("escaped through a wall"), std::string::npos);
+  EXPECT_NE(after_a_step("stop", -1.0, walls_top + 0.01).find("thrown over the walls (above their top, y = 0.575"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sph

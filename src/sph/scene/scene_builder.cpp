@@ -100,6 +100,7 @@ BuiltScene build_scene(const Scene& scene) {
     for (const Point& p : wall_points(w, dp)) {
       const double pressure = initial_pressure(p);
       particles.push_back(Particle{p.x, p.y, vx, vy, o.eos.density(pressure), pressure, wall_mass, h, ParticleKind::wall, 0});
+      built.solver.domain.walls_top = std::max(built.solver.domain.walls_top, p.y);
     }
     if (w.velocity) {
       const auto law = *w.velocity;

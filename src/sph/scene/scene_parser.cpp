@@ -925,7 +925,8 @@ void read_domain(const SceneSection& top, Scene& scene) {
   const std::string periodic = domain.choice("periodic", {"none", "x", "y", "xy"}, "none");
   d.periodic_x = periodic == "x" || periodic == "xy";
   d.periodic_y = periodic == "y" || periodic == "xy";
-  scene.solver.escaped = domain.choice("escaped", {"stop", "remove"}, "stop") == "stop" ? EscapePolicy::stop : EscapePolicy::remove;
+  const std::string escaped = domain.choice("escaped", {"stop", "remove", "remove_splashes"}, "stop");
+  scene.solver.escaped = escaped == "stop" ? EscapePolicy::stop : escaped == "remove" ? EscapePolicy::remove : EscapePolicy::remove_splashes;
   domain.finish();
 }
 

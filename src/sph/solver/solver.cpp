@@ -659,8 +659,12 @@ void Solver::move_outflow_layers(double t0, double t1) {
 }
 
 bool Solver::drain_and_remove() {
-  const bool remove_escaped = options_.escaped == EscapePolicy::remove;
-  if (options_.outlets.empty() && !remove_escaped) return false;
+  const Domain& domain = options_.domain;
+  const EscapePolicy policy = options_.escaped;
+  if (options_.outlets.empty() && policy == EscapePolicy::stop) return false;
+  const auto removed_as_escaped = [&](double x, double y) {
+    return policy == EscapePolicy::remove ? !domain.contains(x, y) : policy == EscapePolicy::remove_splashes && domain.thrown_over_walls(x, y);
+  };
   ParticleStore& s = store_;
   const std::size_t n = own_particles();  // another process's copies are its to change
   remove_flag_.assign(s.size(), 0);
@@ -688,7 +692,7 @@ bool Solver::drain_and_remove() {
       } else {
         remove_flag_[i] = 1, ++removed;
       }
-    } else if (remove_escaped && !options_.domain.contains(s.x[i], s.y[i])) {
+    } else if (removed_as_escaped(s.x[i], s.y[i])) {
       remove_flag_[i] = 1, ++removed;
       escaped_mass_ += s.m[i];
       ++escaped;
@@ -730,16 +734,12 @@ void Solver::check_state() const {
       throw SimulationError(os.str());
     }
     if (s.kind[i] == ParticleKind::fluid && !d.contains(s.x[i], s.y[i])) {
-      // Out sideways above every wall particle, it was thrown over the walls (a splash); else it
-      // passed through one.
-      double top_wall = -std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < n; ++j)
-        if (s.kind[j] == ParticleKind::wall) top_wall = std::max(top_wall, s.y[j]);
       os << " left the domain [" << d.x_min << ", " << d.x_max << "] x [" << d.y_min << ", " << d.y_max << "]: ";
-      if (!std::isfinite(top_wall))
+      if (!std::isfinite(d.walls_top))
         os << "fluid left a domain no wall closes";
-      else if (s.y[i] > top_wall && (s.x[i] < d.x_min || s.x[i] > d.x_max))
-        os << "fluid thrown over the walls (above the highest wall particle, y = " << top_wall << ")";
+      else if (d.thrown_over_walls(s.x[i], s.y[i]))
+        os << "fluid thrown over the walls (above their top, y = " << d.walls_top
+           << "; domain.escaped: remove_splashes removes such spray)";
       else
         os << "fluid escaped through a wall";
       throw SimulationError(os.str());

@@ -55,13 +55,22 @@ struct Domain {
   double x_min = -std::numeric_limits<double>::infinity(), x_max = std::numeric_limits<double>::infinity();
   double y_min = -std::numeric_limits<double>::infinity(), y_max = std::numeric_limits<double>::infinity();
   bool periodic_x = false, periodic_y = false;
+  // The highest wall particle as built (-inf without walls): fluid out of the box above it went
+  // over the walls, not through one.
+  double walls_top = -std::numeric_limits<double>::infinity();
   bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+  // Out of the box above the walls' top: sideways, or up through a box's top that lies above them
+  // (a closed tank's top is its lid's wall).
+  bool thrown_over_walls(double x, double y) const {
+    return !contains(x, y) && y > walls_top && (x < x_min || x > x_max || (y > y_max && y_max > walls_top));
+  }
 };
 
 // What happens to a fluid particle that escapes the domain.
 enum class EscapePolicy {
-  stop,    // the run stops with a diagnosis (the default: losing fluid is usually a bug)
-  remove,  // the particle is removed and counted
+  stop,             // the run stops with a diagnosis (the default: losing fluid is usually a bug)
+  remove,           // the particle is removed and counted
+  remove_splashes,  // removed and counted if thrown over the walls; through a wall, the run stops
 };
 
 // The stability methods a scene can switch on (physics/terms/ and physics/ say what each does).
@@ -272,7 +281,7 @@ class Solver final : private StepServices {
   void move_outflow_layers(double t0, double t1);
   void wrap_periodic();
   // Fluid in an outlet joins its outflow layer or is removed; outflow-layer particles past their
-  // layer and (EscapePolicy::remove) fluid outside the domain are removed. Returns whether any
+  // layer and fluid outside the domain (as EscapePolicy says) are removed. Returns whether any
   // particle was removed (the neighbour list is then rebuilt).
   bool drain_and_remove();
 
