@@ -580,5 +580,33 @@ TEST(Solver, EscapedFluidIsRemovedAsTheSceneSays) {
   EXPECT_NE(after_a_step("stop", -1.0, walls_top + 0.01).find("thrown over the walls (above their top, y = 0.575"), std::string::npos);
 }
 
+// start_damping's drag on a flow no force acts on (uniform, periodic, pressure zero): the velocity
+// is U exp(-t / time_scale) until `until`, then holds, under either integrator and in time bins.
+TEST(Solver, StartDampingSlowsTheFluidByItsTimeScaleUntilItsEnd) {
+  for (const std::vector<std::string>& scheme : std::vector<std::vector<std::string>>{
+           {"integrator=verlet"}, {"integrator=leapfrog"}, {"integrator=leapfrog", "time_bins=on"}}) {
+    std::vector<std::string> sets = {"fluid=[{rectangle: [0, 0, L, L], velocity: [U, 0]}]", "resolution=20",
+                                     "start_damping={until: 0.05, time_scale: 0.02}"};
+    sets.insert(sets.end(), scheme.begin(), scheme.end());
+    Scene scene = parse_scene(std::string(find_builtin_scene("taylor_green")->yaml), "taylor_green", sets);
+    BuiltScene built = build_scene(scene);
+    ParticleStore& s = built.particles;
+    Solver solver(s, built.solver);
+    double damped_until = 0.0;  // the time of the last damped step's end
+    while (solver.time() < 0.1) {
+      const double t0 = solver.time();
+      solver.step(0.1 - t0);
+      if (t0 < 0.05) damped_until = solver.time();
+      const double expected = std::exp(-damped_until / 0.02);  // U = 1 m/s
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        ASSERT_NEAR(s.vx[i], expected, 1e-12) << scheme.back() << ": particle " << i << " at t = " << solver.time();
+        ASSERT_NEAR(s.vy[i], 0.0, 1e-12) << scheme.back();
+      }
+    }
+    EXPECT_GT(damped_until, 0.05);  // the step that crossed `until` was damped, none after it
+    EXPECT_NEAR(s.vx[0], std::exp(-damped_until / 0.02), 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace sph

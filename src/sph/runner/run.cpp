@@ -152,12 +152,12 @@ FlowMeasureOptions flow_measure_options(const Scene& scene) {
   return m;
 }
 
-// Energy is not conserved by design where walls move, fluid drains or gravity drives along a
-// periodic axis.
+// Energy is not conserved by design where walls move, fluid drains, the start is damped or gravity
+// drives along a periodic axis.
 bool energy_conserved(const Scene& scene, const SolverOptions& solver) {
   const Domain& d = scene.solver.domain;
-  return solver.wall_motions.empty() && solver.outlets.empty() && !(d.periodic_x && scene.solver.gravity_x != 0.0) &&
-         !(d.periodic_y && scene.solver.gravity_y != 0.0);
+  return solver.wall_motions.empty() && solver.outlets.empty() && !solver.start_damping &&
+         !(d.periodic_x && scene.solver.gravity_x != 0.0) && !(d.periodic_y && scene.solver.gravity_y != 0.0);
 }
 
 // A restored particle's smoothing length ten times the scene's largest is none its methods reach

@@ -17,7 +17,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> coverage() {
   const std::vector<std::vector<std::string>> variants = {
       {"artificial_pressure=on", "repulsion={beta: 1, pairs: all}", "density_diffusion=on", "shifting=on",
        "shepard_filter=on", "time_step=fixed", "dt=1e-5", "picture_range=[0, 1000]", "movie=on",
-       "domain={periodic: none, escaped: remove}"},
+       "domain={periodic: none, escaped: remove}", "start_damping={until: 0.1, time_scale: 0.02}"},
       {"smoothing_length={form: mass, K: 1.3}", "refinement={velocity_gradient: 10, min_neighbours: 5, merge: on, "
        "zones: [{circle: {centre: [0.1, 0.1], radius: 0.05}}, {ellipse: {centre: [0.1, 0.2], axes: [0.05, 0.02], angle: 30}}, "
        "{polygon: [[0, 0], [0.1, 0], [0, 0.1]]}, {rectangle: [0, 0, 0.05, 0.05]}]}"},

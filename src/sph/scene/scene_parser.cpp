@@ -551,6 +551,17 @@ int read_shepard_filter(const SceneSection& top) {
   return interval;
 }
 
+// The start's drag on the fluid; off unless given.
+std::optional<StartDamping> read_start_damping(const SceneSection& top) {
+  const auto d = top.switchable_section("start_damping");
+  if (!d) return std::nullopt;
+  StartDamping damping{d->number("until"), d->number("time_scale")};
+  require(damping.until > 0.0, *d, "until", "the time the drag ends [s] must be > 0");
+  require(damping.time_scale > 0.0, *d, "time_scale", "the drag's e-folding time [s] must be > 0");
+  d->finish();
+  return damping;
+}
+
 void read_stability_methods(const SceneSection& top, Scene& scene) {
   SolverOptions& o = scene.solver;
   o.artificial_pressure = read_artificial_pressure(top);
@@ -560,6 +571,7 @@ void read_stability_methods(const SceneSection& top, Scene& scene) {
   o.shifting = read_shifting(top);
   o.refinement = read_refinement(top, o.smoothing_length.form);
   o.shepard_interval = read_shepard_filter(top);
+  o.start_damping = read_start_damping(top);
   if (o.refinement) {  // the band grades from the unsplit h the field a form scales, or h itself
     o.refinement->unsplit_h = scene.h_over_dp * scene.dp;
     o.refinement->h_over_dp = scene.h_over_dp;

@@ -584,6 +584,7 @@ StepReport Solver::step_of(StepReport report) {
   }
   sorted_this_step_ = false;
   scheme_.step(store_, time_, report.dt, steps_, *this, profile_);
+  damp_start(report.dt);
   time_ += report.dt;
   ++steps_;
   ++sub_steps_;
@@ -614,11 +615,27 @@ StepReport Solver::step_in_bins(double max_dt) {
   sorted_this_step_ = false;
   for (std::size_t i = 0; i < own_particles(); ++i) particle_evaluations_ += std::size_t{1} << store_.bin[i];
   scheme_.step_in_bins(store_, time_, bins, steps_, *this, profile_);
+  damp_start(bins.dt);
   time_ += bins.dt;
   ++steps_;
   sub_steps_ += std::size_t{1} << bins.depth;
   profile_.time(StepProfile::check, [&] { check_state(); });
   return {bins.dt, bins.limit};
+}
+
+void Solver::damp_start(double dt) {
+  if (!options_.start_damping || time_ >= options_.start_damping->until) return;
+  const double factor = std::exp(-dt / options_.start_damping->time_scale);
+  ParticleStore& s = store_;
+  const bool staggered = s.enabled(OptionalField::staggered);  // the leapfrog's v^{n+1/2}, which its kick carries on
+  parallel_for_particles(s.size(), [&](std::size_t i) {
+    if (s.kind[i] != ParticleKind::fluid) return;
+    s.vx[i] *= factor;
+    s.vy[i] *= factor;
+    if (!staggered) return;
+    s.vx_half[i] *= factor;
+    s.vy_half[i] *= factor;
+  });
 }
 
 void Solver::wrap_periodic() {

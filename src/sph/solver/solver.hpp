@@ -73,6 +73,15 @@ enum class EscapePolicy {
   remove_splashes,  // removed and counted if thrown over the walls; through a wall, the run stops
 };
 
+// A drag on the fluid from the start until `until`, v <- v exp(-dt / time_scale) after every
+// (coarse) step: a start lattice settles into the SPH forces' own equilibrium without the acoustic
+// noise its rearrangement releases, which nothing else damps at rest (water at rest, docs/reports/
+// validation.md#walls). Not a physical force: a run measures from `until` on.
+struct StartDamping {
+  double until = 0.0;       // [s]
+  double time_scale = 0.0;  // [s]
+};
+
 // The stability methods a scene can switch on (physics/terms/ and physics/ say what each does).
 struct ArtificialPressureOptions {  // (20)-(21), Monaghan 2000
   double eps = 0.2, eps_positive = 0.01;
@@ -139,6 +148,7 @@ struct SolverOptions {
   std::optional<DensityDiffusionOptions> density_diffusion;
   std::optional<ShiftingOptions> shifting;
   int shepard_interval = 0;  // Shepard filter of the density every N steps (0: never)
+  std::optional<StartDamping> start_damping;
   std::optional<RefinementOptions> refinement;  // particle splitting (and merging)
   double gravity_x = 0.0, gravity_y = -9.81;
   TimeStepOptions time_step;
@@ -280,6 +290,8 @@ class Solver final : private StepServices {
   // Moves the outflow layers' particles with their outlet's velocity, the same way.
   void move_outflow_layers(double t0, double t1);
   void wrap_periodic();
+  // Before StartDamping's end, the step's drag on the fluid's velocities.
+  void damp_start(double dt);
   // Fluid in an outlet joins its outflow layer or is removed; outflow-layer particles past their
   // layer and fluid outside the domain (as EscapePolicy says) are removed. Returns whether any
   // particle was removed (the neighbour list is then rebuilt).
