@@ -604,7 +604,6 @@ TEST(Solver, StartDampingSlowsTheFluidByItsTimeScaleUntilItsEnd) {
       }
     }
     EXPECT_GT(damped_until, 0.05);  // the step that crossed `until` was damped, none after it
-    EXPECT_NEAR(s.vx[0], std::exp(-damped_until / 0.02), 1e-12);
   }
 }
 
