@@ -6,6 +6,7 @@
 #     and the centre velocity / the series', at t = 0.1, 0.5, 1 s;
 #   - the hydrostatic tank at 20 and 40 across to t = 2 s, with a sensor over the whole floor:
 #     the pressure error, and the floor's load against the water's weight (mean over 0.5 - 2 s);
+#     and damped from the start to t = 1 s (start_damping), by kernel, h / dp, c0 and walls;
 #   - the default dam break to t = 1 s with each model: the front against Martin & Moyce, the
 #     stability measures, sensors on the far wall, wall time; spray thrown over the walls is
 #     removed and counted (domain.escaped: remove_splashes), fluid through a wall stops the run.
@@ -54,6 +55,24 @@ for m in "dynamic stress" "adami morris"; do
        if (t - 0.5 < 1e-9 && 0.5 - t < 1e-9) e05 = $(col["pressure_error_l2"]); e2 = $(col["pressure_error_l2"])}
       END {weight = 1000 * 9.81 * 0.4; printf "| %s | %s | %s | %.4f | %.4f | %.4f | %.5f | %.4f |\n", w, f, r, e05, e2, vmax, first / weight, sum / n / weight}'
   done
+done
+echo
+# Damped from the start, the tank settles into the discretisation's own equilibrium: its error
+# without the noise of the lattice's rearrangement.
+echo "| damped from the start, at t = 1 s: kernel | h / dp | c0 / sqrt(gH) | walls | across | pressure error | floor load / weight | speed / sqrt(gH) |"
+echo "|---|---|---|---|---|---|---|---|"
+for c in "gaussian 1.3 20 dynamic 20" "gaussian 1.3 20 dynamic 40" "gaussian 1.5 20 dynamic 20" "gaussian 1.5 20 dynamic 40" \
+         "gaussian 1.3 40 dynamic 20" "wendland 1.3 20 dynamic 20" "wendland 1.3 20 dynamic 40" "wendland 2.0 20 dynamic 20" \
+         "gaussian 1.3 20 adami 20"; do
+  set -- $c
+  name="hydrostatic_damped_$1_$2_$3_$4_$5"
+  form=stress; [ "$4" = adami ] && form=morris
+  run "$name" hydrostatic --set resolution=$5 --set kernel=$1 --set h_over_dp=$2 --set "c0=$3*sqrt(g*H)" --set wall_model=$4 \
+    --set viscous_form=$form --set end_time=1 --set 'start_damping={until: 1, time_scale: 0.02}' --set "$floor"
+  paste -d, "$out/$name/diagnostics.csv" "$out/$name/probes.csv" | awk -F, -v c="$c" '
+    NR == 1 {for (k = 1; k <= NF; ++k) col[$k] = k; next}
+    {e = $(col["pressure_error_l2"]); f = $(col["floor"]); v = $(col["max_speed_over_sqrt_gH"])}
+    END {split(c, w, " "); printf "| %s | %s | %s | %s | %s | %.4f | %.4f | %.1e |\n", w[1], w[2], w[3], w[4], w[5], e, f / (1000 * 9.81 * 0.4), v}'
 done
 echo
 sensors='probes=[{name: sensor_0.1L, sensor: [[tank_length, 0.05*L], [tank_length, 0.15*L]]}, {name: sensor_0.3L, sensor: [[tank_length, 0.25*L], [tank_length, 0.35*L]]}]'

@@ -18,7 +18,7 @@
 #     Verlet, and scripts/compare_tank_time_bins.sh into OUT/time_bins, OUT/time_bins_verlet and
 #     OUT/tank_time_bins, on 2 threads; 35 minutes), and
 #   - the wall models' tables of validation.md (scripts/compare_walls.sh into OUT/walls, its
-#     tables into OUT/walls.md; one thread, 40 minutes), and
+#     tables into OUT/walls.md; one thread, 50 minutes), and
 #   - the channel's twenty flow-through times (scripts/channel_long.sh into OUT/channel_long, its
 #     table OUT/channel_long/table.md; one thread, 11 minutes).
 # Then tabulates the runs (sph compare) into OUT/*.md, plots the dam breaks, and checks every row
